@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.20)
+project(pdsim VERSION 0.1.0 LANGUAGES CXX)
+
+# pdsim: peridynamics for fracture in cubic crystals.  See README.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PDSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PDSIM_BUILD_BENCHMARKS "Build the Google Benchmark cases" ON)
+option(PDSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(PDSIM_FUZZ "Build the libFuzzer scene target (needs clang)" OFF)
+set(PDSIM_ARCH "native" CACHE STRING
+    "Target CPU for the numerical kernels: 'native' (this machine, AVX-512 where present) or 'portable' (x86-64-v2)")
+
+# Layout promised by the README: build/bin/pdsim and build/lib/pdsim/plugins/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(PDSIM_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/pdsim/plugins)
+set(PDSIM_TEST_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/pdsim/test-plugins)
+
+add_compile_options(-Wall -Wextra)
+if(PDSIM_ARCH STREQUAL "native")
+  add_compile_options(-march=native)
+elseif(PDSIM_ARCH STREQUAL "portable")
+  add_compile_options(-march=x86-64-v2)
+else()
+  message(FATAL_ERROR "PDSIM_ARCH must be 'native' or 'portable', not '${PDSIM_ARCH}'")
+endif()
+if(PDSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage RenderingFreeType)
+
+include(cmake/PdsimPlugin.cmake)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+add_subdirectory(apps)
+
+if(PDSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PDSIM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(PDSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

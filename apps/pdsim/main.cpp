@@ -1,0 +1,117 @@
+// pdsim: the command-line program (SCENES.md "Program").
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "pdsim/core/errors.hpp"
+#include "pdsim/plugin/registry.hpp"
+#include "pdsim/run/interrupt.hpp"
+#include "pdsim/run/simulation.hpp"
+#include "pdsim/scene/scene.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace {
+
+using namespace pdsim;
+
+void load_plugins(Registry& registry, const cli::Options& o) {
+  for (const auto& dir : o.plugin_paths) {
+    std::error_code ec;
+    if (!std::filesystem::exists(dir, ec)) throw PluginError("--plugin-path " + dir + ": no such directory");
+  }
+  std::filesystem::path exe;
+  try {
+    exe = boost::dll::program_location().string();
+  } catch (const std::exception&) {
+  }
+  for (const auto& dir : plugin_search_path(exe, o.plugin_paths)) {
+    if (std::filesystem::is_regular_file(dir)) {
+      registry.load_library(dir);
+    } else {
+      registry.load_directory(dir);
+    }
+  }
+}
+
+std::string scene_argument(const cli::Options& o) {
+  if (o.args.size() != 1) throw InputError("pdsim " + o.command + ": expected one scene file (see pdsim --help)");
+  return o.args.front();
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "pdsim: warning: " << w << "\n";
+}
+
+int command_check(const Registry& registry, const cli::Options& o) {
+  const Scene scene = load_scene(scene_argument(o), o.overrides, registry);
+  print_warnings(scene.warnings());
+  std::cout << scene.resolved_text();
+  std::cerr << "pdsim: " << scene.file() << " is valid\n";
+  return kExitOk;
+}
+
+int command_run(const Registry& registry, const cli::Options& o) {
+  install_interrupt_handlers();
+  const Scene scene = load_scene(scene_argument(o), o.overrides, registry);
+  print_warnings(scene.warnings());
+  RunOptions ro;
+  ro.out_dir = o.out;
+  ro.threads = o.threads;
+  ro.quiet = o.quiet;
+  ro.resume = o.resume;
+  Simulation sim(scene, registry, ro);
+  const int code = sim.run();
+  const RunSummary& s = sim.summary();
+  for (std::size_t i = scene.warnings().size(); i < s.warnings.size(); ++i) {
+    std::cerr << "pdsim: warning: " << s.warnings[i] << "\n";
+  }
+  std::cerr << "pdsim: " << s.status << ": " << s.points << " points, " << s.bonds << " bonds, "
+            << format_sig(s.wall_seconds, 3) << " s wall, " << format_sig(s.bond_visits_per_second, 3)
+            << " bond visits/s; outputs in " << (o.out.empty() ? scene.section("output").string("directory") : o.out)
+            << "\n";
+  return code;
+}
+
+int dispatch(const cli::Options& o) {
+  if (o.version) {
+    std::cout << "pdsim 0.1.0 (plugin ABI " << kPluginAbiVersion << ")\n";
+    return kExitOk;
+  }
+  if (o.help || o.command.empty()) {
+    std::cout << cli::usage();
+    return o.help ? kExitOk : kExitInvalidInput;
+  }
+  if (o.command != "run" && o.command != "check" && o.command != "plugins") {
+    throw InputError("unknown command '" + o.command + "' (commands: run, check, plugins; see pdsim --help)");
+  }
+  Registry registry;
+  load_plugins(registry, o);
+  if (o.command == "plugins") return cli::command_plugins(registry, o);
+  if (o.command == "check") return command_check(registry, o);
+  return command_run(registry, o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(cli::parse(argc, argv));
+  } catch (const InputError& e) {
+    for (const auto& m : e.messages()) std::cerr << m << "\n";
+    if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";
+    return kExitInvalidInput;
+  } catch (const NumericalError& e) {
+    std::cerr << "pdsim: " << e.what() << "\n";
+    return kExitNumerical;
+  } catch (const OutputError& e) {
+    std::cerr << "pdsim: output error: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "pdsim: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

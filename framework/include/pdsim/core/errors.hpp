@@ -1,0 +1,52 @@
+#pragma once
+// Error types and the exit codes they map to (SCENES.md "Exit codes").
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pdsim {
+
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailure = 1,     // anything else
+  kExitInvalidInput = 2,  // scene, override or plugin problem
+  kExitNumerical = 3,   // NaN, Inf, instability
+  kExitSigint = 130,
+  kExitSigterm = 143,
+};
+
+// Bad input: a scene, an override, a plugin library.  Carries one or more
+// fully formatted messages ("file:line:col: ..."), all of which are printed.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::string message)
+      : std::runtime_error(message), messages_{std::move(message)} {}
+  explicit InputError(std::vector<std::string> messages)
+      : std::runtime_error(messages.empty() ? std::string("invalid input") : messages.front()),
+        messages_(std::move(messages)) {}
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  std::vector<std::string> messages_;
+};
+
+// A plugin library that is missing, broken, of another ABI, or that threw.
+class PluginError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+// The run failed numerically: NaN/Inf or an unstable step.  The message names
+// the step, the point and the field.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An output file or directory could not be written.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace pdsim

@@ -1,0 +1,76 @@
+#pragma once
+// Everything the bond kernels read: the stencil, the point segments, the bond
+// coefficients and the alive bits.  Built once per run by the assembly code.
+//
+// Segments.  Each grid row is cut into runs of consecutive existing points.
+// A "deep" run holds points whose whole family is complete, of one grain and
+// uncut: all their bonds are regular, so a bond's coefficients depend on its
+// offset only and come from a per-(grain, no-fail) table.  Other runs are
+// "shallow": near surfaces, grain boundaries, cracks or no-fail edges; they
+// carry per-bond coefficient arrays laid out [offset][point of the run], so
+// the kernels read them with unit stride.
+//
+// Coefficients of a bond (k, j) (SPEC 3, 5, 6):
+//   gd    = Gd_kj * w_kj              (dilatation weight, OSB only)
+//   cb    = b'_kj * w_kj or c'_kj * w (bond constant with surface correction)
+//   ecrit = s0_kj * |xi|              (critical extension; +inf: never breaks)
+// A bond that does not exist (neighbour void, crossed by a pre-crack) has
+// cb = gd = 0 and, with bond state, a cleared alive bit.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "pdsim/lattice/stencil.hpp"
+
+namespace pdsim {
+
+struct Segment {
+  int row = 0;
+  int i0 = 0;
+  int length = 0;
+  std::ptrdiff_t cell0 = 0;  // grid index of the first point
+  bool deep = false;
+  int table = -1;            // deep: coefficient table
+  std::size_t coef = 0;      // shallow: first entry in the per-bond arrays
+  std::size_t bits = 0;      // first word of the alive bits (layout [offset][word])
+  int words = 0;             // ceil(length / 64)
+};
+
+inline constexpr int kMaxSegmentLength = 256;
+
+struct BondCoefficients {
+  // Deep tables, [table * stencil size + offset].
+  std::vector<double> table_gd, table_cb, table_ecrit;
+  // Shallow runs, [segment.coef + offset * segment.length + i].
+  std::vector<double> gd, cb, ecrit;
+  std::size_t bytes() const;
+};
+
+// The explicit neighbour-list form of the same bonds (lattice.kernel =
+// "neighbour_list", and the path for irregular point sets).
+struct NeighbourList {
+  std::vector<std::ptrdiff_t> point;   // grid index of each listed point
+  std::vector<std::size_t> begin;      // bonds of point p: [begin[p], begin[p+1])
+  std::vector<std::ptrdiff_t> neighbour;
+  std::vector<double> xi_x, xi_y, length;
+  std::vector<double> weight;         // w = nu V of the bond (damage index)
+  std::vector<double> gd, cb, ecrit;
+  std::vector<std::uint8_t> alive;     // per listed bond (bytes: points of one thread never share one)
+  std::size_t bytes() const;
+};
+
+struct BondSystem {
+  Stencil stencil;
+  std::vector<Segment> segments;
+  BondCoefficients coef;
+  bool has_bond_state = false;         // alive bits exist (damage or pre-cracks)
+  std::vector<std::uint64_t> alive;    // per segment, [segment.bits + offset * words + word]
+  bool use_neighbour_list = false;
+  NeighbourList list;
+  std::vector<double> family_weight;   // per cell: sum of w over the initial family (SPEC 6)
+  std::size_t bond_count = 0;          // existing bonds, each direction counted
+  std::size_t bond_state_bytes() const;
+  std::size_t bond_data_bytes() const;
+};
+
+}  // namespace pdsim

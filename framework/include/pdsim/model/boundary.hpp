@@ -1,0 +1,33 @@
+#pragma once
+// Boundary conditions as groups of points (SPEC 8).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "pdsim/util/vec2.hpp"
+
+namespace pdsim {
+
+enum class BoundaryType { Fixed, Velocity, Traction };
+
+struct BoundaryGroup {
+  std::string name;
+  BoundaryType type = BoundaryType::Fixed;
+  std::vector<std::ptrdiff_t> cells;
+  bool constrain_x = false, constrain_y = false;
+  Vec2 velocity{};   // Velocity
+  Vec2 traction{};   // Traction (Pa); acts as body force traction / dx
+  double ramp_time = 0.0;
+  // Work done on the body so far (J): traction work, or the work of the
+  // driven layers through their reaction forces.
+  double work = 0.0;
+  double last_power = 0.0;
+  bool prescribes_motion() const { return type != BoundaryType::Traction; }
+  double traction_scale(double t) const { return ramp_time > 0.0 && t < ramp_time ? t / ramp_time : 1.0; }
+};
+
+// Per-cell constraint bits.
+inline constexpr unsigned char kConstrainX = 1;
+inline constexpr unsigned char kConstrainY = 2;
+
+}  // namespace pdsim

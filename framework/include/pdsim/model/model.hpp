@@ -1,0 +1,94 @@
+#pragma once
+// The assembled discretisation of a scene: lattice, grains, boundary groups,
+// bonds and fields, plus the plugins that act on them.  Model::build does
+// all set-up; the integrators drive it through internal_force() and friends.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pdsim/geometry/body.hpp"
+#include "pdsim/interfaces/corrections.hpp"
+#include "pdsim/interfaces/damage.hpp"
+#include "pdsim/interfaces/material.hpp"
+#include "pdsim/lattice/bond_system.hpp"
+#include "pdsim/lattice/grid.hpp"
+#include "pdsim/model/boundary.hpp"
+#include "pdsim/model/fields.hpp"
+
+namespace pdsim {
+
+class Scene;
+class Registry;
+
+struct ModelNeeds {
+  bool velocities = false;   // dynamics
+};
+
+class Model {
+ public:
+  static std::unique_ptr<Model> build(const Scene& scene, const Registry& registry, ModelNeeds needs);
+
+  // --- the discretisation
+  SceneContext context;
+  Body body;
+  Grid grid;
+  std::vector<std::ptrdiff_t> points;   // existing cells, row-major
+  std::vector<int> grain;               // per cell (empty: one grain)
+  std::vector<double> orientation_deg;  // per grain
+  std::vector<Vec2> grain_seeds;        // per grain, when a generator gave them
+  std::vector<unsigned char> constrained;  // per cell, kConstrainX | kConstrainY
+  std::vector<unsigned char> no_fail;      // per cell (empty: none)
+  std::vector<BoundaryGroup> boundaries;
+  BondSystem bonds;
+  std::vector<std::pair<std::ptrdiff_t, int>> precracked;  // (cell, offset) cut by a pre-crack
+  Fields fields;
+  double density = 0.0;
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, double>> figures;  // model facts for summary.json
+
+  // --- plugins
+  std::shared_ptr<Material> material;
+  std::shared_ptr<DamageModel> damage;
+  std::shared_ptr<SurfaceCorrection> surface_correction;
+  std::shared_ptr<VolumeCorrection> volume_correction;
+
+  // --- evaluation (threads over blocks; results independent of the count)
+  // Nonlinear internal force into fields.fx/fy; with test_damage, bonds
+  // beyond their critical extension break first.
+  void internal_force(bool test_damage);
+  // The linearised operator applied to (ux, uy), written to (fx, fy).
+  void linear_force(const double* ux, const double* uy, double* fx, double* fy);
+  // Strain energy density per cell (W, sized cells()); internal_force or the
+  // precompute must have run for the current displacement.
+  void energy_density(std::vector<double>& W);
+  double strain_energy();
+  // Gershgorin row bound and stiffness diagonal per cell (SPEC 7).
+  void stiffness_rows(std::vector<double>& bound, std::vector<double>& diag_x, std::vector<double>& diag_y);
+  // Damage index per cell (SPEC 6, eq. 28), 0 where there is no bond state.
+  std::vector<double> damage_index() const;
+  // Broken bonds (pre-cracks excluded) and those of them joining two grains,
+  // each bond counted from both ends.
+  void broken_bond_counts(std::size_t& broken, std::size_t& intergranular) const;
+
+  // --- facts
+  bool dynamic() const { return !fields.vx.empty(); }
+  double cell_volume() const { return bonds.stencil.cell_volume; }
+  std::size_t material_points() const { return grid.count(PointKind::Material); }
+  std::size_t point_bytes() const;
+  int grain_of(std::ptrdiff_t c) const { return grain.empty() ? 0 : grain[c]; }
+  const std::vector<Block>& blocks() const { return blocks_; }
+  std::size_t force_evaluations() const { return force_evaluations_; }
+  double force_seconds() const { return force_seconds_; }
+
+ private:
+  friend class ModelBuilder;
+  KernelArgs kernel_args(FieldView view, bool test_damage);
+  template <class Phase1, class Phase2>
+  void two_phase(Phase1&& first, Phase2&& second);
+
+  std::vector<Block> blocks_;
+  std::size_t force_evaluations_ = 0;
+  double force_seconds_ = 0.0;
+};
+
+}  // namespace pdsim

@@ -1,0 +1,45 @@
+#pragma once
+// Fracture metrics of SPEC 10, with its defaults:
+// - a point is cracked when its damage reaches the threshold (0.4);
+// - initiation: the first time a cracked point lies outside the initial
+//   damage zone (points cracked at t = 0, or within dx of a notch surface);
+// - length: the largest distance from a notch root or pre-crack tip to a
+//   cracked point connected (8-neighbours) to the initial zone or a root;
+// - average speed: the length at the end, or when the crack first reaches
+//   the outer boundary, over the time since initiation.
+#include <iosfwd>
+#include <vector>
+
+#include "pdsim/model/model.hpp"
+#include "pdsim/run/run_summary.hpp"
+
+namespace pdsim {
+
+struct CrackRow {
+  double time, length, tip_x, tip_y;
+};
+
+class CrackTracker {
+ public:
+  CrackTracker(const Model& model, double threshold);
+  // Samples the damage field at time t.
+  void observe(const Model& model, double t);
+  void fill(CrackSummary& s, const Model& model) const;
+  const std::vector<CrackRow>& rows() const { return rows_; }
+  const std::vector<Vec2>& origins() const { return origins_; }
+
+  void save(std::ostream& out) const;
+  void load(std::istream& in);
+
+ private:
+  double threshold_;
+  std::vector<unsigned char> initial_zone_;  // per cell
+  std::vector<Vec2> origins_;
+  std::vector<CrackRow> rows_;
+  double initiation_time_ = -1.0;
+  double boundary_time_ = -1.0;
+  double boundary_length_ = 0.0;
+  Vec2 first_point_{};
+};
+
+}  // namespace pdsim

@@ -1,0 +1,58 @@
+#pragma once
+// What summary.json reports (SCENES.md "Output directory").
+#include <map>
+#include <string>
+#include <vector>
+
+namespace pdsim {
+
+struct CrackSummary {
+  bool initiated = false;
+  double initiation_time = -1.0;
+  double length = 0.0;
+  double average_speed = 0.0;
+  double intergranular_fraction = 0.0;
+  double tip_x = 0.0, tip_y = 0.0;
+  std::size_t broken_bonds = 0;
+};
+
+struct RunSummary {
+  std::string scene;
+  std::string scene_file;
+  std::string status = "running";  // "completed", "interrupted", "failed"
+  std::string solver;
+  std::string material;
+  std::size_t points = 0;
+  std::size_t fictitious_points = 0;
+  std::size_t bonds = 0;
+  int threads = 1;
+  double wall_seconds = 0.0;
+  double setup_seconds = 0.0;
+  double force_seconds = 0.0;
+  std::size_t force_evaluations = 0;
+  double bond_visits_per_second = 0.0;
+  // statics
+  long iterations = -1;
+  bool converged = false;
+  double residual = -1.0;
+  // dynamics
+  long steps = -1;
+  double dt = -1.0;
+  double dt_stable = -1.0;
+  double dt_stable_gershgorin = -1.0;
+  double time = 0.0;
+  double max_damage = 0.0;
+  bool has_crack = false;
+  CrackSummary crack;
+  std::size_t point_field_bytes = 0;
+  std::size_t bond_data_bytes = 0;
+  std::size_t bond_state_bytes = 0;
+  std::vector<std::string> warnings;
+  std::vector<std::pair<std::string, double>> figures;  // model facts (grains, Type-2 bonds, ...)
+  std::string error;
+};
+
+// JSON text of the summary.
+std::string summary_json(const RunSummary& s);
+
+}  // namespace pdsim

@@ -1,0 +1,14 @@
+#pragma once
+// Eigen, included once through here.  GCC 12 reports false
+// "-Wmaybe-uninitialized" warnings inside its own AVX-512 intrinsic headers
+// when Eigen's vectorised kernels are inlined (GCC bug 105593); the
+// diagnostic is switched off for those headers only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#pragma GCC diagnostic pop

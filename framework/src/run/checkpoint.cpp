@@ -1,0 +1,234 @@
+// Checkpoints (output.checkpoint_every) and --resume.  A checkpoint holds
+// everything the next step depends on: displacements, velocities, forces,
+// bond state, boundary work, the energy and crack histories, the frames
+// listed so far and the integrator's own state, so that a resumed run ends
+// bitwise identical to an uninterrupted one.  Each is written atomically;
+// only the two newest are kept.
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <functional>
+#include <sstream>
+
+#include "pdsim/core/errors.hpp"
+#include "pdsim/output/atomic_file.hpp"
+#include "pdsim/run/crack_tracker.hpp"
+#include "pdsim/run/simulation.hpp"
+#include "pdsim/scene/scene.hpp"
+
+namespace pdsim {
+
+namespace {
+
+constexpr char kMagic[8] = {'P', 'D', 'S', 'I', 'M', 'C', 'K', '1'};
+constexpr char kTrailer[8] = {'E', 'N', 'D', 'O', 'F', 'C', 'K', '1'};
+
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+void get(std::istream& i, T& v) {
+  i.read(reinterpret_cast<char*>(&v), sizeof(T));
+}
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+  const std::size_t n = v.size();
+  put(o, n);
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <class T>
+bool get_vec(std::istream& i, std::vector<T>& v, std::size_t expected) {
+  std::size_t n = 0;
+  get(i, n);
+  if (!i || n != expected) return false;
+  v.resize(n);
+  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  return static_cast<bool>(i);
+}
+void put_str(std::ostream& o, const std::string& s) {
+  const std::size_t n = s.size();
+  put(o, n);
+  o.write(s.data(), static_cast<std::streamsize>(n));
+}
+bool get_str(std::istream& i, std::string& s) {
+  std::size_t n = 0;
+  get(i, n);
+  if (!i || n > (1u << 30)) return false;
+  s.resize(n);
+  i.read(s.data(), static_cast<std::streamsize>(n));
+  return static_cast<bool>(i);
+}
+
+std::filesystem::path checkpoint_dir(const std::filesystem::path& out) { return out / "checkpoints"; }
+
+std::uint64_t fingerprint(const Scene& scene) {
+  // The resolved scene without the output directory, which --out may change.
+  toml::table t = scene.resolved();
+  if (auto* out = t.get("output"); out && out->as_table()) out->as_table()->erase("directory");
+  std::ostringstream os;
+  os << toml::toml_formatter(t);
+  return std::hash<std::string>{}(os.str());
+}
+
+}  // namespace
+
+void Simulation::write_checkpoint(long step, double t) {
+  Model& m = *model_;
+  const auto dir = checkpoint_dir(output_->dir());
+  ensure_directory(dir);
+  std::ostringstream os(std::ios::binary);
+  os.write(kMagic, sizeof(kMagic));
+  put(os, fingerprint(scene_));
+  put(os, step);
+  put(os, t);
+  put_vec(os, m.fields.ux);
+  put_vec(os, m.fields.uy);
+  put_vec(os, m.fields.vx);
+  put_vec(os, m.fields.vy);
+  put_vec(os, m.fields.fx);
+  put_vec(os, m.fields.fy);
+  put_vec(os, m.bonds.alive);
+  put_vec(os, m.bonds.list.alive);
+  for (const auto& b : m.boundaries) {
+    put(os, b.work);
+    put(os, b.last_power);
+  }
+  put(os, prev_power_time_);
+  put(os, power_started_);
+  put(os, m.force_evaluations());
+  const std::size_t rows = energy_rows_.size();
+  put(os, rows);
+  for (const auto& r : energy_rows_) {
+    put(os, r.time);
+    put(os, r.kinetic);
+    put(os, r.strain);
+    put(os, r.external_work);
+    put_vec(os, r.boundary_work);
+  }
+  const bool has_crack = static_cast<bool>(crack_);
+  put(os, has_crack);
+  if (crack_) crack_->save(os);
+  const auto& entries = output_->series().entries();
+  put(os, entries.size());
+  for (const auto& [time, file] : entries) {
+    put(os, time);
+    put_str(os, file);
+  }
+  std::ostringstream integ(std::ios::binary);
+  integrator_->save_state(integ);
+  put_str(os, integ.str());
+  os.write(kTrailer, sizeof(kTrailer));
+
+  char name[64];
+  std::snprintf(name, sizeof(name), "step_%09ld.chk", step);
+  write_file_atomic(dir / name, os.str());
+
+  // Keep the two newest.
+  std::vector<std::filesystem::path> all;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".chk") all.push_back(e.path());
+  }
+  std::sort(all.begin(), all.end());
+  for (std::size_t i = 0; i + 2 < all.size(); ++i) std::filesystem::remove(all[i]);
+}
+
+bool Simulation::load_checkpoint() {
+  Model& m = *model_;
+  const auto dir = checkpoint_dir(output_->dir());
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return false;
+  std::vector<std::filesystem::path> all;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".chk") all.push_back(e.path());
+  }
+  std::sort(all.rbegin(), all.rend());  // newest first
+  for (const auto& path : all) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[8];
+    in.read(magic, 8);
+    if (!in || !std::equal(magic, magic + 8, kMagic)) continue;
+    std::uint64_t fp = 0;
+    get(in, fp);
+    if (fp != fingerprint(scene_)) {
+      throw InputError(path.string() + ": this checkpoint belongs to a different scene (or other overrides); "
+                                       "resume with the same scene and --set options, or remove it");
+    }
+    long step = 0;
+    double t = 0;
+    get(in, step);
+    get(in, t);
+    Fields f = m.fields;
+    std::vector<std::uint64_t> alive;
+    std::vector<std::uint8_t> list_alive;
+    const std::size_t cells = m.grid.cells();
+    if (!get_vec(in, f.ux, cells) || !get_vec(in, f.uy, cells) || !get_vec(in, f.vx, m.fields.vx.size()) ||
+        !get_vec(in, f.vy, m.fields.vy.size()) || !get_vec(in, f.fx, cells) || !get_vec(in, f.fy, cells) ||
+        !get_vec(in, alive, m.bonds.alive.size()) || !get_vec(in, list_alive, m.bonds.list.alive.size())) {
+      continue;
+    }
+    std::vector<std::pair<double, double>> works(m.boundaries.size());
+    for (auto& w : works) {
+      get(in, w.first);
+      get(in, w.second);
+    }
+    double prev_time = 0;
+    bool started = false;
+    std::size_t evaluations = 0;
+    get(in, prev_time);
+    get(in, started);
+    get(in, evaluations);
+    std::size_t rows = 0;
+    get(in, rows);
+    if (!in || rows > (1u << 28)) continue;
+    std::vector<EnergyRow> energy(rows);
+    bool ok = true;
+    for (auto& r : energy) {
+      get(in, r.time);
+      get(in, r.kinetic);
+      get(in, r.strain);
+      get(in, r.external_work);
+      ok = ok && get_vec(in, r.boundary_work, m.boundaries.size());
+    }
+    bool has_crack = false;
+    get(in, has_crack);
+    if (!ok || has_crack != static_cast<bool>(crack_)) continue;
+    if (crack_) crack_->load(in);
+    std::size_t entries = 0;
+    get(in, entries);
+    if (!in || entries > (1u << 24)) continue;
+    std::vector<std::pair<double, std::string>> frames(entries);
+    for (auto& fr : frames) {
+      get(in, fr.first);
+      ok = ok && get_str(in, fr.second);
+    }
+    std::string integ;
+    ok = ok && get_str(in, integ);
+    char trailer[8];
+    in.read(trailer, 8);
+    if (!ok || !in || !std::equal(trailer, trailer + 8, kTrailer)) continue;
+
+    // Complete and consistent: adopt it.
+    m.fields = std::move(f);
+    m.bonds.alive = std::move(alive);
+    m.bonds.list.alive = std::move(list_alive);
+    for (std::size_t i = 0; i < works.size(); ++i) {
+      m.boundaries[i].work = works[i].first;
+      m.boundaries[i].last_power = works[i].second;
+    }
+    prev_power_time_ = prev_time;
+    power_started_ = started;
+    energy_rows_ = std::move(energy);
+    output_->series().restore(std::move(frames));
+    std::istringstream is(integ, std::ios::binary);
+    integrator_->load_state(is);
+    start_step_ = step;
+    start_time_ = t;
+    summary_.time = t;
+    std::cerr << "pdsim: resuming from " << path.string() << " (step " << step << ")\n";
+    return true;
+  }
+  return false;
+}
+
+}  // namespace pdsim

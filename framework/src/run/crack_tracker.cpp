@@ -1,0 +1,144 @@
+#include "pdsim/run/crack_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <limits>
+#include <ostream>
+
+namespace pdsim {
+
+namespace {
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof(T));
+}
+template <class T>
+void get(std::istream& i, T& v) {
+  i.read(reinterpret_cast<char*>(&v), sizeof(T));
+}
+}  // namespace
+
+CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(threshold) {
+  const Grid& g = m.grid;
+  initial_zone_.assign(g.cells(), 0);
+  const auto phi = m.damage_index();
+  for (auto c : m.points) {
+    const Vec2 p = g.position(c);
+    if (phi[c] >= threshold_ || m.body.distance_to_cutouts(p) <= g.dx() * (1.0 + 1e-9)) initial_zone_[c] = 1;
+  }
+  for (const auto& crack : m.body.cracks()) origins_.push_back(crack.to);
+  for (const auto& cut : m.body.cutouts()) origins_.push_back(cut.shape->root());
+}
+
+void CrackTracker::observe(const Model& m, double t) {
+  const Grid& g = m.grid;
+  const auto phi = m.damage_index();
+  bool outside = false;
+  for (auto c : m.points) {
+    if (phi[c] >= threshold_ && !initial_zone_[c] && g.kind(c) == PointKind::Material) {
+      if (!outside && initiation_time_ < 0) first_point_ = g.position(c);
+      outside = true;
+      break;
+    }
+  }
+  if (outside && initiation_time_ < 0) initiation_time_ = t;
+  if (initiation_time_ < 0) {
+    rows_.push_back({t, 0.0, std::nan(""), std::nan("")});
+    return;
+  }
+  // Cracked points connected to the initial zone or to a root.
+  std::vector<Vec2> roots = origins_;
+  if (roots.empty()) roots.push_back(first_point_);
+  std::vector<unsigned char> seen(g.cells(), 0);
+  std::vector<std::ptrdiff_t> stack;
+  for (auto c : m.points) {
+    if (phi[c] < threshold_) continue;
+    bool seed = initial_zone_[c];
+    for (const auto& r : roots) seed = seed || norm(g.position(c) - r) <= 1.5 * g.dx();
+    if (seed) {
+      seen[c] = 1;
+      stack.push_back(c);
+    }
+  }
+  if (stack.empty() && origins_.empty()) {
+    for (auto c : m.points) {
+      if (phi[c] >= threshold_ && norm(g.position(c) - first_point_) < 0.5 * g.dx()) {
+        seen[c] = 1;
+        stack.push_back(c);
+      }
+    }
+  }
+  double length = 0.0;
+  Vec2 tip{std::nan(""), std::nan("")};
+  bool reached_boundary = false;
+  const Shape& outer = m.body.outer();
+  while (!stack.empty()) {
+    const auto c = stack.back();
+    stack.pop_back();
+    const Vec2 p = g.position(c);
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& r : roots) d = std::min(d, norm(p - r));
+    if (d > length) {
+      length = d;
+      tip = p;
+    }
+    if (!initial_zone_[c] && outer.distance_to_boundary(p) <= 1.5 * g.dx()) reached_boundary = true;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const auto n = c + di + dj * g.stride();
+        if ((di || dj) && !seen[n] && g.exists(n) && phi[n] >= threshold_) {
+          seen[n] = 1;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  if (reached_boundary && boundary_time_ < 0) {
+    boundary_time_ = t;
+    boundary_length_ = length;
+  }
+  rows_.push_back({t, length, tip.x, tip.y});
+}
+
+void CrackTracker::fill(CrackSummary& s, const Model& m) const {
+  s.initiated = initiation_time_ >= 0;
+  s.initiation_time = initiation_time_;
+  if (!rows_.empty()) {
+    s.length = rows_.back().length;
+    s.tip_x = rows_.back().tip_x;
+    s.tip_y = rows_.back().tip_y;
+  }
+  if (s.initiated && !rows_.empty()) {
+    const double t_end = boundary_time_ >= 0 ? boundary_time_ : rows_.back().time;
+    const double len = boundary_time_ >= 0 ? boundary_length_ : s.length;
+    s.average_speed = t_end > initiation_time_ ? len / (t_end - initiation_time_) : 0.0;
+  }
+  std::size_t broken = 0, inter = 0;
+  m.broken_bond_counts(broken, inter);
+  s.broken_bonds = broken / 2;  // each bond is seen from both ends
+  s.intergranular_fraction = broken ? static_cast<double>(inter) / static_cast<double>(broken) : 0.0;
+}
+
+void CrackTracker::save(std::ostream& out) const {
+  put(out, initiation_time_);
+  put(out, boundary_time_);
+  put(out, boundary_length_);
+  put(out, first_point_);
+  const std::size_t n = rows_.size();
+  put(out, n);
+  for (const auto& r : rows_) put(out, r);
+}
+
+void CrackTracker::load(std::istream& in) {
+  get(in, initiation_time_);
+  get(in, boundary_time_);
+  get(in, boundary_length_);
+  get(in, first_point_);
+  std::size_t n = 0;
+  get(in, n);
+  rows_.resize(n);
+  for (auto& r : rows_) get(in, r);
+}
+
+}  // namespace pdsim

@@ -1,0 +1,127 @@
+#include "pdsim/run/output_writer.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "pdsim/output/atomic_file.hpp"
+#include "pdsim/output/field_picture.hpp"
+#include "pdsim/output/probes.hpp"
+#include "pdsim/run/crack_tracker.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace pdsim {
+
+OutputWriter::OutputWriter(std::filesystem::path dir, std::string stem, const Params& output)
+    : dir_(std::move(dir)), stem_(std::move(stem)), output_(output), pvd_(dir_ / (stem_ + ".pvd")) {
+  frames_ = output.boolean("frames");
+  include_fictitious_ = output.boolean("include_fictitious");
+  fields_ = output.strings("fields");
+}
+
+PointCloud OutputWriter::frame_cloud(const Model& m) const {
+  PointCloud cloud;
+  std::vector<std::ptrdiff_t> cells;
+  for (auto c : m.points) {
+    if (include_fictitious_ || m.grid.kind(c) == PointKind::Material) cells.push_back(c);
+  }
+  for (auto c : cells) cloud.positions.push_back(m.grid.position(c));
+  const std::size_t n = cells.size();
+  auto vector3 = [&](const char* name, const std::vector<double>& x, const std::vector<double>& y) {
+    PointArray a{name, 3, false, {}};
+    a.values.reserve(3 * n);
+    for (auto c : cells) {
+      a.values.push_back(x[c]);
+      a.values.push_back(y[c]);
+      a.values.push_back(0.0);
+    }
+    cloud.arrays.push_back(std::move(a));
+  };
+  auto scalar = [&](const char* name, bool integer, auto&& value) {
+    PointArray a{name, 1, integer, {}};
+    a.values.reserve(n);
+    for (auto c : cells) a.values.push_back(value(c));
+    cloud.arrays.push_back(std::move(a));
+  };
+  std::vector<double> phi;
+  for (const auto& f : fields_) {
+    if (f == "displacement") {
+      vector3("displacement", m.fields.ux, m.fields.uy);
+    } else if (f == "velocity" && m.dynamic()) {
+      vector3("velocity", m.fields.vx, m.fields.vy);
+    } else if (f == "force") {
+      vector3("force", m.fields.fx, m.fields.fy);
+    } else if (f == "damage" && m.bonds.has_bond_state) {
+      phi = m.damage_index();
+      scalar("damage", false, [&](std::ptrdiff_t c) { return phi[c]; });
+    } else if (f == "grain" && !m.grain.empty()) {
+      scalar("grain", true, [&](std::ptrdiff_t c) { return static_cast<double>(m.grain[c]); });
+    } else if (f == "orientation_deg") {
+      scalar("orientation_deg", false, [&](std::ptrdiff_t c) { return m.orientation_deg[m.grain_of(c)]; });
+    } else if (f == "dilatation" && !m.fields.theta.empty()) {
+      scalar("dilatation", false, [&](std::ptrdiff_t c) { return m.fields.theta[c]; });
+    } else if (f == "point_kind") {
+      scalar("point_kind", true, [&](std::ptrdiff_t c) { return static_cast<double>(m.grid.kind(c)); });
+    }
+  }
+  return cloud;
+}
+
+void OutputWriter::write_frame(const Model& m, long step, double time) {
+  if (!frames_) return;
+  char name[64];
+  std::snprintf(name, sizeof(name), "_%06ld.vtu", step);
+  const std::string file = stem_ + name;
+  write_vtu(dir_ / file, frame_cloud(m));
+  pvd_.add(time, file);
+}
+
+void OutputWriter::write_probes(const Model& m) {
+  const auto probes = output_.tables("probe");
+  if (probes.empty()) return;
+  ensure_directory(dir_ / "probes");
+  const auto phi = m.bonds.has_bond_state ? m.damage_index() : std::vector<double>{};
+  for (const auto& p : probes) {
+    const auto samples = sample_line(m.grid, m.fields.ux, m.fields.uy, phi, p.vec2("from"), p.vec2("to"),
+                                     static_cast<int>(p.integer("points")));
+    write_probe_csv(dir_ / "probes" / (p.string("name") + ".csv"), samples);
+  }
+}
+
+void OutputWriter::write_energy(const Model& m, const std::vector<EnergyRow>& rows) const {
+  std::ostringstream os;
+  os << "time,kinetic,strain,external_work";
+  for (const auto& b : m.boundaries) os << ",work_" << b.name;
+  os << '\n';
+  for (const auto& r : rows) {
+    os << format_real(r.time) << ',' << format_real(r.kinetic) << ',' << format_real(r.strain) << ','
+       << format_real(r.external_work);
+    for (double w : r.boundary_work) os << ',' << format_real(w);
+    os << '\n';
+  }
+  write_file_atomic(dir_ / "energy.csv", os.str());
+}
+
+void OutputWriter::write_crack(const std::vector<CrackRow>& rows) const {
+  std::ostringstream os;
+  os << "time,length,tip_x,tip_y\n";
+  for (const auto& r : rows) {
+    os << format_real(r.time) << ',' << format_real(r.length) << ',' << format_real(r.tip_x) << ','
+       << format_real(r.tip_y) << '\n';
+  }
+  write_file_atomic(dir_ / "crack.csv", os.str());
+}
+
+void OutputWriter::write_damage_picture(const Model& m, const std::string& title) const {
+  if (!output_.boolean("picture") || !m.bonds.has_bond_state) return;
+  const auto phi = m.damage_index();
+  std::vector<std::ptrdiff_t> cells;
+  for (auto c : m.points) {
+    if (m.grid.kind(c) == PointKind::Material) cells.push_back(c);
+  }
+  FieldPicture pic;
+  pic.title = title;
+  pic.label = "damage";
+  write_field_png(dir_ / "damage.png", m.grid, phi, cells, pic);
+}
+
+}  // namespace pdsim

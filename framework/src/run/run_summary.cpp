@@ -1,0 +1,56 @@
+#include "pdsim/run/run_summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace pdsim {
+
+std::string summary_json(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["scene"] = s.scene;
+  j["scene_file"] = s.scene_file;
+  j["status"] = s.status;
+  j["solver"] = s.solver;
+  j["material"] = s.material;
+  j["points"] = s.points;
+  j["fictitious_points"] = s.fictitious_points;
+  j["bonds"] = s.bonds;
+  j["threads"] = s.threads;
+  j["wall_seconds"] = s.wall_seconds;
+  j["setup_seconds"] = s.setup_seconds;
+  j["force_seconds"] = s.force_seconds;
+  j["force_evaluations"] = s.force_evaluations;
+  j["bond_visits_per_second"] = s.bond_visits_per_second;
+  if (s.iterations >= 0) {
+    j["iterations"] = s.iterations;
+    j["converged"] = s.converged;
+    j["residual"] = s.residual;
+  }
+  if (s.steps >= 0) {
+    j["steps"] = s.steps;
+    j["dt"] = s.dt;
+    j["dt_stable"] = s.dt_stable;
+    j["dt_stable_gershgorin"] = s.dt_stable_gershgorin;
+    j["time"] = s.time;
+  }
+  j["max_damage"] = s.max_damage;
+  if (s.has_crack) {
+    nlohmann::ordered_json c;
+    c["initiated"] = s.crack.initiated;
+    c["initiation_time"] = s.crack.initiated ? nlohmann::ordered_json(s.crack.initiation_time) : nlohmann::ordered_json();
+    c["length"] = s.crack.length;
+    c["average_speed"] = s.crack.average_speed;
+    c["intergranular_fraction"] = s.crack.intergranular_fraction;
+    c["broken_bonds"] = s.crack.broken_bonds;
+    c["tip"] = {s.crack.tip_x, s.crack.tip_y};
+    j["crack"] = c;
+  }
+  j["memory"] = {{"point_field_bytes", s.point_field_bytes},
+                 {"bond_data_bytes", s.bond_data_bytes},
+                 {"bond_state_bytes", s.bond_state_bytes}};
+  for (const auto& [k, v] : s.figures) j[k] = v;
+  j["warnings"] = s.warnings;
+  if (!s.error.empty()) j["error"] = s.error;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace pdsim

@@ -1,0 +1,304 @@
+#include "pdsim/run/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <iostream>
+
+#include <omp.h>
+
+#include "pdsim/core/errors.hpp"
+#include "pdsim/output/atomic_file.hpp"
+#include "pdsim/plugin/registry.hpp"
+#include "pdsim/run/crack_tracker.hpp"
+#include "pdsim/run/interrupt.hpp"
+#include "pdsim/run/output_writer.hpp"
+#include "pdsim/run/progress.hpp"
+#include "pdsim/scene/scene.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace pdsim {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scene& scene, const Registry& registry, RunOptions options)
+    : scene_(scene), registry_(registry), options_(std::move(options)) {}
+
+Simulation::~Simulation() = default;
+
+void Simulation::setup() {
+  const SceneContext& ctx = scene_.context();
+  solver_ = scene_.section("solver");
+  integrator_ = registry_.create<Integrator>(PluginKind::Integrator, solver_.string("type"), {solver_, ctx});
+  if (ctx.damage_enabled && !integrator_->supports_damage()) {
+    solver_.fail("type", "solver '" + solver_.string("type") +
+                             "' solves the linear elastic problem and cannot run a scene with [damage]; remove "
+                             "[damage] or choose an explicit dynamics solver such as velocity_verlet");
+  }
+  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  model_ = Model::build(scene_, registry_, ModelNeeds{!integrator_->is_static()});
+
+  const Params output = scene_.section("output");
+  std::filesystem::path dir = options_.out_dir.empty() ? std::filesystem::path(output.string("directory"))
+                                                       : std::filesystem::path(options_.out_dir);
+  std::string stem = std::filesystem::path(scene_.file()).stem().string();
+  if (stem.empty()) stem = "scene";
+  output_ = std::make_unique<OutputWriter>(dir, stem, output);
+  if (options_.write_outputs) {
+    ensure_directory(dir);
+    write_file_atomic(dir / "resolved.toml", scene_.resolved_text());
+  }
+  if (model_->damage) crack_ = std::make_unique<CrackTracker>(*model_, scene_.section("damage").real("cracked_threshold"));
+
+  summary_.scene = scene_.section("scene").string("name");
+  summary_.scene_file = scene_.file();
+  summary_.solver = solver_.string("type");
+  summary_.material = scene_.section("material").string("type");
+  summary_.threads = omp_get_max_threads();
+  summary_.points = model_->material_points();
+  summary_.fictitious_points = model_->grid.count(PointKind::Fictitious);
+  summary_.bonds = model_->bonds.bond_count;
+  summary_.has_crack = static_cast<bool>(model_->damage);
+}
+
+int Simulation::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  setup();
+  summary_.setup_seconds = seconds_since(t0);
+  try {
+    integrator_->run(*this);
+  } catch (const NumericalError& e) {
+    summary_.status = "failed";
+    summary_.error = e.what();
+    summary_.wall_seconds = seconds_since(t0);
+    finish_summary();
+    if (options_.write_outputs) write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
+    throw;
+  }
+  const int sig = interrupt_signal();
+  summary_.status = sig ? "interrupted" : "completed";
+  if (progress_) progress_->finish();
+  if (options_.write_outputs) {
+    const long last_step = summary_.steps >= 0 ? summary_.steps : 0;
+    output_->write_frame(*model_, last_step, summary_.time);
+    output_->write_probes(*model_);
+    if (model_->dynamic()) {
+      output_->write_energy(*model_, energy_rows_);
+      if (crack_) output_->write_crack(crack_->rows());
+      if (sig && checkpoint_every_ >= 0) write_checkpoint(last_step, summary_.time);
+      output_->write_damage_picture(*model_, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
+    }
+  }
+  summary_.wall_seconds = seconds_since(t0);
+  finish_summary();
+  if (options_.write_outputs) write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
+  if (sig == SIGINT) return kExitSigint;
+  if (sig == SIGTERM) return kExitSigterm;
+  return kExitOk;
+}
+
+void Simulation::finish_summary() {
+  Model& m = *model_;
+  summary_.force_evaluations = m.force_evaluations();
+  summary_.force_seconds = m.force_seconds();
+  summary_.bond_visits_per_second =
+      m.force_seconds() > 0 ? static_cast<double>(m.bonds.bond_count) * m.force_evaluations() / m.force_seconds() : 0.0;
+  if (m.bonds.has_bond_state) {
+    const auto phi = m.damage_index();
+    double mx = 0.0;
+    for (auto c : m.points) {
+      if (m.grid.kind(c) == PointKind::Material) mx = std::max(mx, phi[c]);
+    }
+    summary_.max_damage = mx;
+  }
+  if (crack_) crack_->fill(summary_.crack, m);
+  summary_.point_field_bytes = m.point_bytes();
+  summary_.bond_data_bytes = m.bonds.bond_data_bytes();
+  summary_.bond_state_bytes = m.bonds.bond_state_bytes();
+  summary_.warnings = scene_.warnings();
+  for (const auto& w : m.warnings) summary_.warnings.push_back(w);
+  summary_.figures = m.figures;
+}
+
+bool Simulation::interrupted() const { return interrupt_signal() != 0; }
+
+void Simulation::apply_boundary_conditions(double t) {
+  Model& m = *model_;
+  Fields& f = m.fields;
+  const double dx = m.grid.dx();
+  if (!f.bx.empty()) {
+    for (const auto& b : m.boundaries) {
+      if (b.type != BoundaryType::Traction) continue;
+      for (auto c : b.cells) f.bx[c] = f.by[c] = 0.0;
+    }
+  }
+  for (const auto& b : m.boundaries) {
+    switch (b.type) {
+      case BoundaryType::Fixed:
+        for (auto c : b.cells) {
+          if (b.constrain_x) f.ux[c] = 0.0;
+          if (b.constrain_y) f.uy[c] = 0.0;
+        }
+        break;
+      case BoundaryType::Velocity:
+        for (auto c : b.cells) {
+          if (b.constrain_x) {
+            f.ux[c] = b.velocity.x * t;
+            if (!f.vx.empty()) f.vx[c] = b.velocity.x;
+          }
+          if (b.constrain_y) {
+            f.uy[c] = b.velocity.y * t;
+            if (!f.vy.empty()) f.vy[c] = b.velocity.y;
+          }
+        }
+        break;
+      case BoundaryType::Traction: {
+        const double s = b.traction_scale(t) / dx;  // body force traction / dx (SPEC 8)
+        for (auto c : b.cells) {
+          f.bx[c] += s * b.traction.x;
+          f.by[c] += s * b.traction.y;
+        }
+        break;
+      }
+    }
+  }
+}
+
+void Simulation::check_finite(long step, double t) const {
+  const Model& m = *model_;
+  const Fields& f = m.fields;
+  struct Check {
+    const char* name;
+    const std::vector<double>* field;
+  };
+  const Check checks[] = {{"displacement x", &f.ux}, {"displacement y", &f.uy}, {"velocity x", &f.vx},
+                          {"velocity y", &f.vy},     {"force x", &f.fx},        {"force y", &f.fy}};
+  for (const auto& ch : checks) {
+    if (ch.field->empty()) continue;
+    const double* v = ch.field->data();
+    for (std::size_t p = 0; p < m.points.size(); ++p) {
+      const auto c = m.points[p];
+      if (std::isfinite(v[c])) continue;
+      const Vec2 x = m.grid.position(c);
+      std::string msg = "numerical failure at step " + std::to_string(step) + " (t = " + format_sig(t, 6) +
+                        " s): " + ch.name + " is " + format_sig(v[c]) + " at point " + std::to_string(p) + " (x = " +
+                        format_sig(x.x, 6) + ", y = " + format_sig(x.y, 6) + ")";
+      if (summary_.dt > 0 && summary_.dt_stable > 0 && summary_.dt > summary_.dt_stable) {
+        msg += "; dt = " + format_sig(summary_.dt) + " s exceeds the stable step " + format_sig(summary_.dt_stable) +
+               " s (solver.allow_unstable is set)";
+      }
+      throw NumericalError(msg);
+    }
+  }
+}
+
+void Simulation::begin_dynamics(long steps, double dt, const StableStep& stable) {
+  steps_ = steps;
+  dt_ = dt;
+  summary_.steps = steps;
+  summary_.dt = dt;
+  summary_.dt_stable = stable.value();
+  summary_.dt_stable_gershgorin = stable.gershgorin;
+  const Params output = scene_.section("output");
+  frame_every_ = output.integer("every");
+  energy_every_ = output.integer("energy_every");
+  if (energy_every_ == 0) energy_every_ = std::max<long>(1, steps / 200);
+  checkpoint_every_ = output.integer("checkpoint_every");
+  if (options_.resume && !load_checkpoint()) {
+    std::cerr << "pdsim: no complete checkpoint in " << output_->dir().string() << "; starting from step 0\n";
+  }
+  progress_ = std::make_unique<Progress>("steps", steps, !options_.quiet);
+}
+
+double Simulation::boundary_power(const BoundaryGroup& b) const {
+  const Model& m = *model_;
+  const Fields& f = m.fields;
+  const double V = m.cell_volume();
+  double p = 0.0;
+  if (b.type == BoundaryType::Traction) {
+    const double s = b.traction_scale(summary_.time) / m.grid.dx();
+    for (auto c : b.cells) p += V * s * (b.traction.x * f.vx[c] + b.traction.y * f.vy[c]);
+  } else if (b.type == BoundaryType::Velocity) {
+    // The driven layers do work through their reaction forces: the agent
+    // holding them applies -f V.
+    for (auto c : b.cells) {
+      if (b.constrain_x) p -= V * f.fx[c] * b.velocity.x;
+      if (b.constrain_y) p -= V * f.fy[c] * b.velocity.y;
+    }
+  }
+  return p;
+}
+
+bool Simulation::end_of_step(long step, double t) {
+  Model& m = *model_;
+  summary_.time = t;
+  check_finite(step, t);
+  // External work, trapezoidal in time.
+  for (auto& b : m.boundaries) {
+    const double p = boundary_power(b);
+    if (power_started_) b.work += 0.5 * (b.last_power + p) * (t - prev_power_time_);
+    b.last_power = p;
+  }
+  prev_power_time_ = t;
+  power_started_ = true;
+
+  const bool last = step >= steps_;
+  if (step % energy_every_ == 0 || last) record_energy(t);
+  if (options_.write_outputs && output_->frames_enabled() && frame_every_ > 0 && step % frame_every_ == 0 && !last) {
+    output_->write_frame(m, step, t);
+  }
+  if (options_.write_outputs && checkpoint_every_ > 0 && step > start_step_ && step % checkpoint_every_ == 0 && !last) {
+    write_checkpoint(step, t);
+  }
+  if (progress_) progress_->update(step);
+  return !interrupted();
+}
+
+void Simulation::record_energy(double t) {
+  Model& m = *model_;
+  const Fields& f = m.fields;
+  const double V = m.cell_volume();
+  double kinetic = 0.0;
+  for (auto c : m.points) {
+    const unsigned char fixed = m.constrained[c];
+    if (!(fixed & kConstrainX)) kinetic += f.vx[c] * f.vx[c];
+    if (!(fixed & kConstrainY)) kinetic += f.vy[c] * f.vy[c];
+  }
+  kinetic *= 0.5 * m.density * V;
+  EnergyRow row{t, kinetic, m.strain_energy(), 0.0, {}};
+  for (const auto& b : m.boundaries) {
+    row.boundary_work.push_back(b.work);
+    row.external_work += b.work;
+  }
+  energy_rows_.push_back(std::move(row));
+  if (crack_) crack_->observe(m, t);
+}
+
+bool Simulation::iteration(long it, double residual, double tolerance) {
+  if (!progress_) {
+    progress_ = std::make_unique<Progress>("iterations", solver_.integer("max_iterations"), !options_.quiet);
+  }
+  if (it % 10 == 0) {
+    progress_->update(it, "residual " + format_sig(residual, 3) + " (tolerance " + format_sig(tolerance, 2) + ")");
+  }
+  return !interrupted();
+}
+
+void Simulation::end_statics(long iterations, bool converged, double residual) {
+  summary_.iterations = iterations;
+  summary_.converged = converged;
+  summary_.residual = residual;
+  if (!converged) {
+    model_->warnings.push_back("the static solver stopped after " + std::to_string(iterations) +
+                               " iterations without reaching the tolerance (relative residual " +
+                               format_sig(residual, 3) + "); raise solver.max_iterations");
+  }
+}
+
+}  // namespace pdsim

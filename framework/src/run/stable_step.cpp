@@ -1,0 +1,88 @@
+// Stable time step of explicit dynamics (SPEC 7):
+//   dt_stable = 2 / sqrt(lambda_max(M^-1 K)).
+// Lanczos on the linearised operator gives lambda_max itself (Ritz values
+// approach it from below, so a 2 % margin is added); Gershgorin's row-sum
+// bound is cheap and always safe, and serves as the fallback.
+#include <cmath>
+#include <random>
+
+#include "pdsim/util/eigen.hpp"
+
+#include "pdsim/run/simulation.hpp"
+
+namespace pdsim {
+
+StableStep Simulation::stable_step() {
+  Model& m = *model_;
+  const double rho = m.density;
+  StableStep out;
+
+  std::vector<double> bound, dgx, dgy;
+  m.stiffness_rows(bound, dgx, dgy);
+  double gmax = 0.0;
+  for (auto c : m.points) {
+    if (m.constrained[c] != (kConstrainX | kConstrainY)) gmax = std::max(gmax, bound[c]);
+  }
+  out.gershgorin = gmax > 0 ? 2.0 / std::sqrt(gmax / rho) : 0.0;
+
+  // Lanczos over the free components.
+  const std::size_t cells = m.grid.cells();
+  std::vector<double> qx(cells, 0.0), qy(cells, 0.0), px(cells, 0.0), py(cells, 0.0);
+  std::vector<double> wx(cells), wy(cells), fx(cells), fy(cells);
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  auto free_x = [&](std::ptrdiff_t c) { return !(m.constrained[c] & kConstrainX); };
+  auto free_y = [&](std::ptrdiff_t c) { return !(m.constrained[c] & kConstrainY); };
+  double norm2 = 0.0;
+  for (auto c : m.points) {
+    if (free_x(c)) norm2 += (qx[c] = uni(rng)) * qx[c];
+    if (free_y(c)) norm2 += (qy[c] = uni(rng)) * qy[c];
+  }
+  if (norm2 == 0.0) return out;
+  const double inv = 1.0 / std::sqrt(norm2);
+  for (auto c : m.points) {
+    qx[c] *= inv;
+    qy[c] *= inv;
+  }
+  constexpr int kSteps = 60;
+  std::vector<double> alpha, beta;
+  double b_prev = 0.0;
+  for (int k = 0; k < kSteps; ++k) {
+    m.linear_force(qx.data(), qy.data(), fx.data(), fy.data());
+    double a = 0.0;
+    for (auto c : m.points) {
+      wx[c] = free_x(c) ? -fx[c] / rho : 0.0;
+      wy[c] = free_y(c) ? -fy[c] / rho : 0.0;
+      a += wx[c] * qx[c] + wy[c] * qy[c];
+    }
+    double b2 = 0.0;
+    for (auto c : m.points) {
+      wx[c] -= a * qx[c] + b_prev * px[c];
+      wy[c] -= a * qy[c] + b_prev * py[c];
+      b2 += wx[c] * wx[c] + wy[c] * wy[c];
+    }
+    alpha.push_back(a);
+    const double b = std::sqrt(b2);
+    if (b <= 1e-12 * std::abs(a)) break;
+    beta.push_back(b);
+    for (auto c : m.points) {
+      px[c] = qx[c];
+      py[c] = qy[c];
+      qx[c] = wx[c] / b;
+      qy[c] = wy[c] / b;
+    }
+    b_prev = b;
+  }
+  const int n = static_cast<int>(alpha.size());
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    T(i, i) = alpha[i];
+    if (i + 1 < n) T(i, i + 1) = T(i + 1, i) = beta[i];
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(T, Eigen::EigenvaluesOnly);
+  const double lmax = eig.eigenvalues().maxCoeff() * 1.02;
+  if (lmax > 0) out.lanczos = 2.0 / std::sqrt(lmax);
+  return out;
+}
+
+}  // namespace pdsim

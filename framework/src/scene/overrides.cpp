@@ -1,0 +1,173 @@
+#include "pdsim/scene/overrides.hpp"
+
+#include <cctype>
+
+#include "pdsim/util/format.hpp"
+
+namespace pdsim {
+
+namespace {
+
+std::vector<std::string> split_key(const std::string& key) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return parts;
+}
+
+bool valid_segment(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  }
+  return true;
+}
+
+SourcePos override_pos(const Override& o) {
+  SourcePos p;
+  p.file = "--set '" + o.text + "'";
+  return p;
+}
+
+std::string toml_string_literal(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// Parses the override's value into a one-key table {v = VALUE} whose node
+// carries the override text as its source, so later messages can name it.
+bool parse_value(const Override& o, toml::table& holder, Diagnostics& diag) {
+  const std::string source = "--set '" + o.text + "'";
+  try {
+    holder = toml::parse("v = " + o.value, source);
+    return true;
+  } catch (const toml::parse_error&) {
+  }
+  const char first = o.value.empty() ? '\0' : o.value.front();
+  if (first == '[' || first == '{' || first == '"' || first == '\'') {
+    diag.error(override_pos(o), "value '" + o.value + "' of '" + o.key + "' is not a valid TOML value");
+    return false;
+  }
+  // A bare word: take it as a string (material.type=bb_cubic).
+  try {
+    holder = toml::parse("v = " + toml_string_literal(o.value), source);
+    return true;
+  } catch (const toml::parse_error& e) {
+    diag.error(override_pos(o), "value '" + o.value + "' of '" + o.key + "' could not be read: " +
+                                    std::string(e.description()));
+    return false;
+  }
+}
+
+std::vector<std::string> entry_names(const toml::array& arr) {
+  std::vector<std::string> names;
+  for (const auto& e : arr) {
+    if (const auto* t = e.as_table()) {
+      if (const auto* n = t->get("name"); n && n->is_string()) names.push_back(*n->value<std::string>());
+    }
+  }
+  return names;
+}
+
+void apply_one(toml::table& scene, const Override& o, Diagnostics& diag) {
+  toml::table holder;
+  if (!parse_value(o, holder, diag)) return;
+  toml::node& value = *holder.get("v");
+
+  const auto parts = split_key(o.key);
+  toml::table* cur = &scene;
+  std::string walked;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& seg = parts[i];
+    const bool last = i + 1 == parts.size();
+    walked = walked.empty() ? seg : walked + "." + seg;
+    if (last) {
+      value.visit([&](auto&& v) { cur->insert_or_assign(seg, std::move(v)); });
+      return;
+    }
+    toml::node* child = cur->get(seg);
+    if (!child) {
+      cur->insert_or_assign(seg, toml::table{});
+      cur = cur->get(seg)->as_table();
+      continue;
+    }
+    if (auto* t = child->as_table()) {
+      cur = t;
+      continue;
+    }
+    if (auto* arr = child->as_array(); arr && arr->is_array_of_tables()) {
+      // The next segment names one entry ([[boundary]] name = "pull").
+      const std::string& name = parts[i + 1];
+      toml::table* found = nullptr;
+      for (auto& e : *arr) {
+        auto* t = e.as_table();
+        if (const auto* n = t->get("name"); n && n->value<std::string>() == name) found = t;
+      }
+      if (!found) {
+        const auto names = entry_names(*arr);
+        diag.error(override_pos(o), "no entry of [[" + walked + "]] is named '" + name + "'" +
+                                        (names.empty() ? std::string(" (its entries have no names)")
+                                                       : " (names: " + join(names, ", ") + ")"));
+        return;
+      }
+      if (i + 2 == parts.size()) {
+        diag.error(override_pos(o), "'" + o.key + "' names a whole [[" + walked + "]] entry; set one of its keys");
+        return;
+      }
+      cur = found;
+      walked += "." + name;
+      ++i;
+      continue;
+    }
+    diag.error(override_pos(o), "'" + walked + "' is a value, not a table, so '" + o.key + "' cannot be set");
+    return;
+  }
+}
+
+}  // namespace
+
+bool parse_override(const std::string& text, Override& out, Diagnostics& diag) {
+  const std::size_t eq = text.find('=');
+  SourcePos pos;
+  pos.file = "--set '" + text + "'";
+  if (eq == std::string::npos) {
+    diag.error(pos, "expected KEY=VALUE");
+    return false;
+  }
+  out.text = text;
+  out.key = text.substr(0, eq);
+  out.value = text.substr(eq + 1);
+  // Trim spaces around the key and the value.
+  auto trim = [](std::string& s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.erase(s.begin());
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  };
+  trim(out.key);
+  trim(out.value);
+  for (const auto& seg : split_key(out.key)) {
+    if (!valid_segment(seg)) {
+      diag.error(pos, "'" + out.key + "' is not a dotted key (letters, digits, '_' and '-' between dots)");
+      return false;
+    }
+  }
+  if (out.value.empty()) {
+    diag.error(pos, "no value given for '" + out.key + "'");
+    return false;
+  }
+  return true;
+}
+
+void apply_overrides(toml::table& scene, const std::vector<Override>& overrides, Diagnostics& diag) {
+  for (const auto& o : overrides) apply_one(scene, o, diag);
+}
+
+}  // namespace pdsim

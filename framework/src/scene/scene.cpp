@@ -1,0 +1,75 @@
+#include "pdsim/scene/scene.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "pdsim/core/errors.hpp"
+#include "pdsim/plugin/registry.hpp"
+#include "pdsim/scene/overrides.hpp"
+#include "pdsim/scene/scene_checks.hpp"
+#include "pdsim/scene/scene_schema.hpp"
+#include "pdsim/scene/validate.hpp"
+
+namespace pdsim {
+
+namespace {
+
+toml::table parse_text(const std::string& text, const std::string& name) {
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    SourcePos p;
+    p.file = name;
+    p.line = static_cast<int>(e.source().begin.line);
+    p.column = static_cast<int>(e.source().begin.column);
+    throw InputError(p.str() + ": TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides, const Registry& registry) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the scene file");
+  return load_scene_text(text.str(), path, overrides, registry);
+}
+
+Scene load_scene_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
+                      const Registry& registry) {
+  Scene scene;
+  scene.file_ = name;
+  scene.parsed_ = parse_text(text, name);
+
+  Diagnostics diag;
+  std::vector<Override> parsed_overrides;
+  for (const auto& o : overrides) {
+    Override ov;
+    if (parse_override(o, ov, diag)) parsed_overrides.push_back(ov);
+  }
+  apply_overrides(scene.parsed_, parsed_overrides, diag);
+  scene.resolved_ = validate_table(scene.parsed_, scene_schema(), "", name, registry, diag);
+  diag.throw_if_errors();
+
+  scene.finish(registry);
+  return scene;
+}
+
+void Scene::finish(const Registry& registry) {
+  context_ = make_scene_context(root(), file_);
+  Diagnostics diag;
+  check_scene(root(), context_, registry, diag);
+  diag.throw_if_errors();
+  warnings_ = diag.warnings();
+}
+
+std::string Scene::resolved_text() const {
+  std::ostringstream os;
+  os << "# Resolved scene: " << file_ << " with defaults and overrides applied.\n";
+  os << toml::toml_formatter(resolved_) << "\n";
+  return os.str();
+}
+
+}  // namespace pdsim

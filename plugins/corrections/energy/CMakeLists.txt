@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_surface_corrections SOURCES surface_corrections.cpp)

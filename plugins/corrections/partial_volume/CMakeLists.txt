@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_volume_corrections SOURCES volume_corrections.cpp)

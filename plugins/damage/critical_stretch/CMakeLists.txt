@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_critical_stretch SOURCES critical_stretch.cpp)

@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_adr SOURCES adr.cpp)

@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_velocity_verlet SOURCES velocity_verlet.cpp)

@@ -1,0 +1,99 @@
+// velocity_verlet: explicit dynamics (SPEC 7).
+//   v(n+1/2) = v(n) + dt/2 a(n),  u(n+1) = u(n) + dt v(n+1/2),
+//   a(n+1) = (f(u(n+1)) + b(n+1)) / rho,  v(n+1) = v(n+1/2) + dt/2 a(n+1)
+// Prescribed components follow their boundary condition.  A configured dt
+// above the stable step is refused (both numbers are printed) unless
+// allow_unstable is set; an unset dt is safety_factor times the stable step.
+#include "pdsim/core/errors.hpp"
+#include "pdsim/run/simulation.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace pdsim {
+namespace {
+
+class VelocityVerlet final : public Integrator {
+ public:
+  explicit VelocityVerlet(const PluginArgs& args) : params_(args.params) {}
+  bool is_static() const override { return false; }
+  bool supports_damage() const override { return true; }
+
+  void run(Simulation& sim) override {
+    Model& m = sim.model();
+    const StableStep stable = sim.stable_step();
+    const bool gershgorin = params_.string("stable_step") == "gershgorin";
+    const double dt_stable = gershgorin ? stable.gershgorin : stable.value();
+    double dt = dt_stable * params_.real("safety_factor");
+    if (params_.has("dt")) {
+      dt = params_.real("dt");
+      if (dt > dt_stable && !params_.boolean("allow_unstable")) {
+        params_.fail("dt", "dt = " + format_sig(dt) + " s exceeds the stable step " + format_sig(dt_stable) +
+                               " s of this lattice (SPEC 7); use dt <= " + format_sig(dt_stable) +
+                               " s, leave dt unset for " + format_sig(dt_stable * params_.real("safety_factor")) +
+                               " s, or set solver.allow_unstable = true to run it on purpose");
+      }
+    }
+    const long steps = params_.integer("steps");
+    sim.begin_dynamics(steps, dt, stable);
+
+    const bool damage = sim.damage_enabled();
+    Fields& f = m.fields;
+    const double half = 0.5 * dt / m.density;
+    const bool body = !f.bx.empty();
+    const long first = sim.start_step();
+    if (first == 0) {
+      sim.apply_boundary_conditions(0.0);
+      m.internal_force(damage);
+      if (!sim.end_of_step(0, 0.0)) return;
+    } else {
+      sim.apply_boundary_conditions(first * dt);  // restores body forces; u, v, f come from the checkpoint
+    }
+    for (long n = first + 1; n <= steps; ++n) {
+      for (auto c : m.points) {
+        const unsigned char fixed = m.constrained[c];
+        if (!(fixed & kConstrainX)) {
+          f.vx[c] += half * (f.fx[c] + (body ? f.bx[c] : 0.0));
+          f.ux[c] += dt * f.vx[c];
+        }
+        if (!(fixed & kConstrainY)) {
+          f.vy[c] += half * (f.fy[c] + (body ? f.by[c] : 0.0));
+          f.uy[c] += dt * f.vy[c];
+        }
+      }
+      const double t = n * dt;
+      sim.apply_boundary_conditions(t);
+      m.internal_force(damage);
+      for (auto c : m.points) {
+        const unsigned char fixed = m.constrained[c];
+        if (!(fixed & kConstrainX)) f.vx[c] += half * (f.fx[c] + (body ? f.bx[c] : 0.0));
+        if (!(fixed & kConstrainY)) f.vy[c] += half * (f.fy[c] + (body ? f.by[c] : 0.0));
+      }
+      if (!sim.end_of_step(n, t)) return;
+    }
+  }
+
+ private:
+  Params params_;
+};
+
+void register_plugins(Registrar& r) {
+  PluginDescriptor d;
+  d.kind = PluginKind::Integrator;
+  d.name = "velocity_verlet";
+  d.description = "explicit dynamics, velocity Verlet, with the stable step from the lattice (SPEC 7)";
+  Schema& s = d.schema;
+  s.integer("steps").at_least(0).make_required().with_doc("number of time steps");
+  s.real("dt").with_unit("s").positive().with_doc("time step (default: safety_factor * stable step)");
+  s.real("safety_factor").with_unit("1").positive().at_most(1.0).with_default(0.8).with_doc(
+      "fraction of the stable step used when dt is unset");
+  s.boolean("allow_unstable").with_default(false).with_doc(
+      "accept a dt above the stable step (studies of instability; blow-ups still stop the run)");
+  s.string("stable_step").one_of({"lanczos", "gershgorin"}).with_default(std::string("lanczos")).with_doc(
+      "estimate of the stable step: Lanczos (sharp) or Gershgorin (safe, smaller)");
+  d.create = [](const PluginArgs& a) { return std::make_unique<VelocityVerlet>(a); };
+  r.add(std::move(d));
+}
+
+}  // namespace
+}  // namespace pdsim
+
+PDSIM_PLUGIN(pdsim::register_plugins)

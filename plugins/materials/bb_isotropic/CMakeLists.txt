@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_bb_isotropic SOURCES bb_isotropic.cpp)

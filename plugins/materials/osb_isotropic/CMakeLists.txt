@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_osb_isotropic SOURCES osb_isotropic.cpp)

@@ -23,7 +23,9 @@ function(pdsim_add_plugin target)
     # The framework library sits in build/lib, two levels up.
     BUILD_RPATH "$ORIGIN/../.."
     CXX_VISIBILITY_PRESET hidden)
-  if(NOT P_TEST_ONLY)
+  if(P_TEST_ONLY)
+    set_property(GLOBAL APPEND PROPERTY PDSIM_TEST_PLUGIN_TARGETS ${target})
+  else()
     set_property(GLOBAL APPEND PROPERTY PDSIM_PLUGIN_TARGETS ${target})
   endif()
 endfunction()

@@ -1,1 +1,37 @@
+# GoogleTest suite, run by ctest.  Every tests/<area>/*.cpp file joins the
+# one test program; test-only plugin libraries live in tests/plugins/ and
+# are built into build/lib/pdsim/test-plugins/, which only tests load.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+file(GLOB PDSIM_TEST_PLUGIN_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*)
+foreach(dir ${PDSIM_TEST_PLUGIN_DIRS})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+file(GLOB_RECURSE PDSIM_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/framework/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/robustness/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp)
+add_executable(pdsim_tests ${PDSIM_TEST_SOURCES})
+target_include_directories(pdsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pdsim_tests PRIVATE pdsim_framework GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+target_compile_definitions(pdsim_tests PRIVATE
+  PDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PDSIM_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  PDSIM_PLUGIN_DIR="${PDSIM_PLUGIN_OUTPUT_DIR}"
+  PDSIM_TEST_PLUGIN_DIR="${PDSIM_TEST_PLUGIN_OUTPUT_DIR}"
+  PDSIM_BINARY="$<TARGET_FILE:pdsim>")
+set_target_properties(pdsim_tests PROPERTIES BUILD_RPATH "${PROJECT_BINARY_DIR}/lib")
+add_dependencies(pdsim_tests pdsim)
+get_property(test_plugin_targets GLOBAL PROPERTY PDSIM_TEST_PLUGIN_TARGETS)
+if(test_plugin_targets)
+  add_dependencies(pdsim_tests ${test_plugin_targets})
+endif()
+gtest_discover_tests(pdsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -48,7 +48,7 @@ std::unique_ptr<Model> ModelBuilder::build() {
   if (m_->bonds.use_neighbour_list) build_neighbour_list();
   allocate_fields();
   make_blocks();
-  m_->material->report(m_->warnings, m_->figures);
+  m_->material->report(*m_, m_->warnings, m_->figures);
   return std::move(m_);
 }
 
@@ -188,6 +188,7 @@ void ModelBuilder::assign_grains() {
   std::vector<double> rad;
   for (double d : m_->orientation_deg) rad.push_back(d * std::numbers::pi / 180.0);
   m_->material->set_grains(rad);
+  m_->material->prepare(m_->bonds.stencil);
 }
 
 std::vector<std::ptrdiff_t> ModelBuilder::side_cells(const std::string& side, int layers, bool fictitious) const {

@@ -47,12 +47,17 @@ struct KernelArgs {
   bool damage = false;                 // test and break bonds in this pass
 };
 
+class Model;
+
 class Material : public PluginObject {
  public:
   // Orientation of each grain in radians (one entry for a single crystal).
   // Called once, before any other query.
   virtual void set_grains(const std::vector<double>& orientation_rad) = 0;
   virtual int grain_count() const = 0;
+  // Called once after set_grains with the lattice family, for models whose
+  // constants depend on the discrete family (bb_cubic's Type-2 sum).
+  virtual void prepare(const Stencil& stencil) { (void)stencil; }
 
   virtual double density() const = 0;
   virtual bool uses_dilatation() const = 0;
@@ -83,8 +88,11 @@ class Material : public PluginObject {
   virtual void stiffness_rows(const KernelArgs& args, Block block, int pass, double* scratch, double* bound,
                               double* diag_x, double* diag_y) const = 0;
 
-  // Notes for summary.json (e.g. the number of Type-2 bonds).
-  virtual void report(std::vector<std::string>& warnings, std::vector<std::pair<std::string, double>>& figures) const {
+  // Notes for the log and summary.json (e.g. the number of Type-2 bonds),
+  // once the model is assembled.
+  virtual void report(const Model& model, std::vector<std::string>& warnings,
+                      std::vector<std::pair<std::string, double>>& figures) const {
+    (void)model;
     (void)warnings;
     (void)figures;
   }

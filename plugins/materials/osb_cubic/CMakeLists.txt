@@ -1,0 +1,1 @@
+pdsim_add_plugin(pdsim_osb_cubic SOURCES osb_cubic.cpp)

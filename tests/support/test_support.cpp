@@ -1,0 +1,91 @@
+#include "support/test_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace pdsim::test {
+
+const Registry& plugins() {
+  static const std::unique_ptr<Registry> registry = [] {
+    auto r = std::make_unique<Registry>();
+    r->load_directory(PDSIM_PLUGIN_DIR);
+    return r;
+  }();
+  return *registry;
+}
+
+Scene scene_from_text(const std::string& toml, const std::vector<std::string>& overrides) {
+  return load_scene_text(toml, "test.toml", overrides, plugins());
+}
+
+std::unique_ptr<Model> model_from_text(const std::string& toml, bool dynamics,
+                                       const std::vector<std::string>& overrides) {
+  const Scene scene = scene_from_text(toml, overrides);
+  return Model::build(scene, plugins(), ModelNeeds{dynamics});
+}
+
+ScratchDir::ScratchDir(const std::string& name) {
+  path_ = std::filesystem::temp_directory_path() / ("pdsim-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+namespace {
+std::string quote(const std::string& s) {
+  std::string out(1, '\'');
+  for (char c : s) {
+    if (c == '\'') {
+      out.append("'\\''");
+    } else {
+      out.push_back(c);
+    }
+  }
+  out.push_back('\'');
+  return out;
+}
+}  // namespace
+
+CommandResult run_pdsim(const std::vector<std::string>& args, const std::string& env) {
+  std::string cmd = env.empty() ? "" : env + " ";
+  cmd += quote(PDSIM_BINARY);
+  for (const auto& a : args) {
+    cmd.push_back(' ');
+    cmd.append(quote(a));
+  }
+  cmd += " 2>&1";
+  CommandResult r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = ::pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+std::string source_path(const std::string& relative) { return std::string(PDSIM_SOURCE_DIR) + "/" + relative; }
+std::string shared_path(const std::string& relative) { return std::string(PDSIM_SHARED_DIR) + "/" + relative; }
+
+}  // namespace pdsim::test

@@ -1,0 +1,45 @@
+#pragma once
+// Helpers shared by the tests: the registry with the real plugins, scenes
+// from text, scratch directories, and running the pdsim program.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pdsim/model/model.hpp"
+#include "pdsim/plugin/registry.hpp"
+#include "pdsim/scene/scene.hpp"
+
+namespace pdsim::test {
+
+// Registry with every plugin of build/lib/pdsim/plugins (loaded once).
+const Registry& plugins();
+// Scene from TOML text, validated against `plugins()`.
+Scene scene_from_text(const std::string& toml, const std::vector<std::string>& overrides = {});
+// Model of a scene (dynamics: velocities allocated).
+std::unique_ptr<Model> model_from_text(const std::string& toml, bool dynamics = false,
+                                       const std::vector<std::string>& overrides = {});
+// A fresh empty directory under the build tree, removed at exit of the test.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name);
+  ~ScratchDir();
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& s) const { return path_ / s; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+// Runs build/bin/pdsim with the arguments (shell-quoted here).
+CommandResult run_pdsim(const std::vector<std::string>& args, const std::string& env = "");
+std::string read_text(const std::filesystem::path& p);
+void write_text(const std::filesystem::path& p, const std::string& text);
+std::string source_path(const std::string& relative);  // under the repository
+std::string shared_path(const std::string& relative);  // under ../shared
+
+}  // namespace pdsim::test

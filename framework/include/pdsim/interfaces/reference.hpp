@@ -1,0 +1,35 @@
+#pragma once
+// Reference-solver plugins (pdsim compare): a continuum solution of the same
+// linear elastic problem as the PD scene, on the same geometry, boundary
+// conditions and grain orientations.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pdsim/output/vtk_io.hpp"
+#include "pdsim/plugin/plugin_api.hpp"
+
+namespace pdsim {
+
+class Model;
+
+struct ReferenceSolution {
+  // Displacement at every cell of the model's grid (the PD points); NaN
+  // where the reference has no value (void cells, fictitious layers).
+  std::vector<double> ux, uy;
+  // The solver's own discretisation for <out>/fem/*.vtu, with at least the
+  // point array "displacement".
+  PointCloud nodes;
+  std::size_t dofs = 0;
+  double wall_seconds = 0.0;
+  std::vector<std::pair<std::string, double>> figures;  // solver facts for compare.json
+};
+
+class ReferenceSolver : public PluginObject {
+ public:
+  // Throws InputError when the scene is not a static linear elastic problem
+  // the solver can represent (e.g. velocity boundaries).
+  virtual ReferenceSolution solve(const Model& model) const = 0;
+};
+
+}  // namespace pdsim

@@ -58,15 +58,16 @@ namespace pdsim::test {
 // trapezoidal rule on the angle, which is exact for the trigonometric
 // polynomials involved.  State-based: a tr(eps)^2 + (h delta^4 / 3) int b(phi) (n.eps.n)^2;
 // bond-based: (h delta^3 / 12) int c(phi) (n.eps.n)^2.
-inline double continuum_pd_energy(const Material& mat, const Strain& e, double h, double delta, double a) {
+inline double continuum_pd_energy(const Material& mat, const Strain& e, double h, double delta, double a,
+                                  int grain = 0) {
   constexpr int kPoints = 1440;
-  const double one = 1.0;
+  const double ones[8] = {1, 1, 1, 1, 1, 1, 1, 1};  // every energy term uncorrected
   double integral = 0.0;
   for (int i = 0; i < kPoints; ++i) {
     const double phi = 2.0 * 3.14159265358979323846 * i / kPoints;
     const double nx = std::cos(phi), ny = std::sin(phi);
     const double s = e.e11 * nx * nx + e.e22 * ny * ny + e.g12 * nx * ny;
-    integral += mat.bond_constant(phi, 0, 0, &one) * s * s;
+    integral += mat.bond_constant(phi, grain, grain, ones) * s * s;
   }
   integral *= 2.0 * 3.14159265358979323846 / kPoints;
   if (mat.uses_dilatation()) {

@@ -125,8 +125,14 @@ void Registry::load_library(const std::filesystem::path& path) {
   } catch (...) {
     throw PluginError("plugin library " + path.string() + " failed while registering (unknown exception)");
   }
-  for (auto& d : registrar.collected) {
-    add(RegisteredPlugin{library, key, std::move(d)});
+  // All or nothing: a descriptor refused half-way (a duplicate name) takes
+  // the ones of this library added before it out again.
+  const std::size_t before = plugins_.size();
+  try {
+    for (auto& d : registrar.collected) add(RegisteredPlugin{library, key, std::move(d)});
+  } catch (...) {
+    plugins_.erase(plugins_.begin() + static_cast<std::ptrdiff_t>(before), plugins_.end());
+    throw;
   }
   loaded_.push_back(key);
 }

@@ -18,7 +18,11 @@ struct SourcePos {
 struct Diagnostic {
   SourcePos where;
   std::string message;  // already names the dotted key
-  std::string str() const { return where.str() + ": " + message; }
+  // A message without a place is already complete (a plugin check's
+  // Params::fail carries its own "file:line:col: ").
+  std::string str() const {
+    return where.file.empty() && where.line <= 0 ? message : where.str() + ": " + message;
+  }
 };
 
 class Diagnostics {

@@ -91,7 +91,10 @@ void apply_one(toml::table& scene, const Override& o, Diagnostics& diag) {
     const bool last = i + 1 == parts.size();
     walked = walked.empty() ? seg : walked + "." + seg;
     if (last) {
-      value.visit([&](auto&& v) { cur->insert_or_assign(seg, std::move(v)); });
+      // The key carries the override as its source too, so an unknown key
+      // set by --set is reported at the override, not at the scene file.
+      const toml::key located(seg, value.source());
+      value.visit([&](auto&& v) { cur->insert_or_assign(located, std::move(v)); });
       return;
     }
     toml::node* child = cur->get(seg);

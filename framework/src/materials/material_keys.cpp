@@ -24,8 +24,10 @@ void add_cubic_keys(Schema& s) {
   s.real("C11").with_unit("Pa").positive().make_required().with_doc("cubic stiffness C11");
   s.real("C12").with_unit("Pa").make_required().with_doc("cubic stiffness C12");
   s.real("C44").with_unit("Pa").positive().make_required().with_doc("cubic stiffness C44");
-  s.real("orientation_deg").with_unit("deg").with_default(0.0).with_doc(
-      "single crystal: angle of the [100] axis from global x, counter-clockwise (SPEC 1)");
+  // No default value: a polycrystal's [microstructure] replaces it, and the
+  // framework warns only when a user wrote both.  Absent means 0.
+  s.real("orientation_deg").with_unit("deg").with_doc(
+      "single crystal: angle of the [100] axis from global x, counter-clockwise (SPEC 1); default 0");
 }
 
 void check_fracture_keys(const Params& material, const SceneContext& ctx, Diagnostics& diag) {

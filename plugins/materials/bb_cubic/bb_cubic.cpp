@@ -66,7 +66,7 @@ void check(const PluginArgs& args, Diagnostics& diag) {
   // A single crystal's Type-2 directions are known now; a polycrystal's once
   // its grains exist (prepare).
   const bool single = !args.scene.has_microstructure;
-  const double gamma = p.real("orientation_deg") * std::numbers::pi / 180.0;
+  const double gamma = p.real_or("orientation_deg", 0.0) * std::numbers::pi / 180.0;
   if (3.0 * c.Q.Q12 - c.Q.Q11 < 0.0 && single &&
       lattice_has_type2(gamma, p.real("type2_tolerance"), args.scene.spacing, args.scene.horizon)) {
     p.error(diag, "C12", c2_message(c));

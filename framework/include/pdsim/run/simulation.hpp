@@ -46,6 +46,8 @@ class Simulation {
   const Scene& scene() const { return scene_; }
   const Params& solver() const { return solver_; }
   RunSummary& summary() { return summary_; }
+  // Rows of energy.csv recorded so far (dynamics).
+  const std::vector<EnergyRow>& energy_rows() const { return energy_rows_; }
   bool damage_enabled() const { return static_cast<bool>(model_->damage); }
 
   // Prescribed displacements (u = v t for driven layers, 0 for fixed) and

@@ -225,7 +225,8 @@ void ModelBuilder::apply_boundaries() {
     grp.type = boundary_type(b.string("type"));
     if (b.has("side")) {
       const int layers = grp.type == BoundaryType::Traction ? 0 : static_cast<int>(b.integer("layers"));
-      grp.cells = side_cells(b.string("side"), layers, layers > 0);
+      grp.side = b.string("side");
+      grp.cells = side_cells(grp.side, layers, layers > 0);
     } else {
       const Params r = b.table("region");
       const Box box{r.vec2("min"), r.vec2("max")};

@@ -164,8 +164,10 @@ Schema build_scene_schema() {
   root.table("output", std::move(output)).with_doc("what is written").auto_create = true;
 
   Schema reference;
-  reference.discriminate_by("type", "reference solver for pdsim compare").plugin_kind = "reference";
-  root.table("reference", std::move(reference)).with_doc("reference solution (pdsim compare)");
+  auto& ref_type = reference.discriminate_by("type", "reference solver for pdsim compare");
+  ref_type.plugin_kind = "reference";
+  ref_type.default_variant = "fem";  // pdsim compare also uses fem when the table is absent
+  root.table("reference", std::move(reference)).with_doc("reference solution (pdsim compare; default: type = \"fem\")");
 
   return root;
 }

@@ -2,6 +2,7 @@
 // Reference-solver plugins (pdsim compare): a continuum solution of the same
 // linear elastic problem as the PD scene, on the same geometry, boundary
 // conditions and grain orientations.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +21,12 @@ struct ReferenceSolution {
   // The solver's own discretisation for <out>/fem/*.vtu, with at least the
   // point array "displacement".
   PointCloud nodes;
+  // The solver's own interpolation of its displacement at any point of the
+  // body ({ux, uy}; NaN outside), e.g. for data given at other points than
+  // the lattice (the CalculiX CSV nodes).  May be empty.  Its code lives in
+  // the plugin library: call it only while the registry that loaded the
+  // plugin exists.
+  std::function<Vec2(Vec2)> displacement_at;
   std::size_t dofs = 0;
   double wall_seconds = 0.0;
   std::vector<std::pair<std::string, double>> figures;  // solver facts for compare.json

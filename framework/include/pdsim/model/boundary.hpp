@@ -14,6 +14,7 @@ struct BoundaryGroup {
   std::string name;
   BoundaryType type = BoundaryType::Fixed;
   std::vector<std::ptrdiff_t> cells;
+  std::string side;  // "left" | "right" | "bottom" | "top" when placed by side; "" for a region
   bool constrain_x = false, constrain_y = false;
   Vec2 velocity{};   // Velocity
   Vec2 traction{};   // Traction (Pa); acts as body force traction / dx

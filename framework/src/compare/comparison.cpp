@@ -1,0 +1,95 @@
+#include "pdsim/compare/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "pdsim/model/model.hpp"
+#include "pdsim/output/atomic_file.hpp"
+#include "pdsim/output/field_picture.hpp"
+#include "pdsim/output/vtk_io.hpp"
+
+namespace pdsim {
+
+void compare_solutions(const Model& m, const ReferenceSolution& ref, const std::vector<ProbeLine>& probes,
+                       ComparisonReport& report) {
+  report.field = field_error(m, ref);
+  report.probes.clear();
+  for (const auto& line : probes) report.probes.push_back(probe_error(m, ref, line));
+}
+
+namespace {
+
+// NaN and infinity have no JSON form: null.
+nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+
+}  // namespace
+
+std::string comparison_json(const ComparisonReport& r) {
+  nlohmann::ordered_json j;
+  j["scene"] = r.scene;
+  j["scene_file"] = r.scene_file;
+  j["material"] = r.material;
+  j["pd_solver"] = r.pd_solver;
+  j["reference"] = r.reference;
+  j["points"] = r.points;
+  j["bonds"] = r.bonds;
+  j["iterations"] = r.iterations;
+  j["converged"] = r.converged;
+  j["residual"] = number(r.residual);
+  j["dofs"] = r.dofs;
+  j["field_rel_l2"] = number(r.field.rel_l2);
+  j["max_abs_error"] = number(r.field.max_abs);
+  j["reference_max_displacement"] = number(r.field.reference_max);
+  j["pd_max_displacement"] = number(r.field.value_max);
+  j["compared_points"] = r.field.points;
+  j["pd_wall_seconds"] = r.pd_wall_seconds;
+  j["reference_wall_seconds"] = r.reference_wall_seconds;
+  nlohmann::ordered_json probes = nlohmann::ordered_json::object();
+  for (const auto& p : r.probes) {
+    nlohmann::ordered_json e;
+    e["ux_rel_l2"] = number(p.ux_rel_l2);
+    e["uy_rel_l2"] = number(p.uy_rel_l2);
+    e["samples"] = p.samples;
+    e["skipped"] = p.skipped;
+    probes[p.name] = std::move(e);
+  }
+  j["probes"] = std::move(probes);
+  nlohmann::ordered_json figures = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : r.reference_figures) figures[k] = number(v);
+  j["reference_figures"] = std::move(figures);
+  return j.dump(2) + "\n";
+}
+
+void write_reference_frames(const std::filesystem::path& dir, const std::string& stem, const ReferenceSolution& ref) {
+  ensure_directory(dir);
+  std::string file = stem;
+  file.append("_000000.vtu");
+  write_vtu(dir / file, ref.nodes);
+  std::string pvd = stem;
+  pvd.append(".pvd");
+  PvdSeries series(dir / pvd);
+  series.add(0.0, file);
+  series.write();
+}
+
+void write_error_picture(const std::filesystem::path& path, const Model& m, const ReferenceSolution& ref,
+                         const std::string& title) {
+  const std::vector<double> err = relative_error_field(m, ref);
+  std::vector<std::ptrdiff_t> cells;
+  double vmax = 0.0;
+  for (auto c : m.points) {
+    if (m.grid.kind(c) != PointKind::Material) continue;
+    cells.push_back(c);
+    if (std::isfinite(err[c])) vmax = std::max(vmax, err[c]);
+  }
+  FieldPicture pic;
+  pic.title = title;
+  pic.label = "error / max |u_ref|";
+  pic.vmin = 0.0;
+  pic.vmax = vmax > 0.0 ? vmax : 1.0;
+  write_field_png(path, m.grid, err, cells, pic);
+}
+
+}  // namespace pdsim

@@ -34,6 +34,9 @@ std::string usage() {
         "Usage:\n"
         "  pdsim run SCENE.toml [--set KEY=VALUE]... [--out DIR] [--threads N] [--resume]\n"
         "  pdsim check SCENE.toml [--set KEY=VALUE]...   validate, print the resolved scene\n"
+        "  pdsim compare SCENE.toml [--set KEY=VALUE]... [--out DIR] [--threads N]\n"
+        "                                                run a static scene and its [reference] solver (default\n"
+        "                                                fem); writes compare.json, error.png, fem/ too\n"
         "  pdsim plugins [NAME]                          list plugins, or one plugin's parameters\n\n"
      << visible_options()
      << "\nExit codes: 0 success, 2 invalid input (scene, override, plugin), 3 numerical failure,\n"

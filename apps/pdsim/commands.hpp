@@ -8,5 +8,6 @@ class Registry;
 namespace pdsim::cli {
 
 int command_plugins(const Registry& registry, const Options& o);
+int command_compare(const Registry& registry, const Options& o);
 
 }  // namespace pdsim::cli

@@ -85,13 +85,14 @@ int dispatch(const cli::Options& o) {
     std::cout << cli::usage();
     return o.help ? kExitOk : kExitInvalidInput;
   }
-  if (o.command != "run" && o.command != "check" && o.command != "plugins") {
-    throw InputError("unknown command '" + o.command + "' (commands: run, check, plugins; see pdsim --help)");
+  if (o.command != "run" && o.command != "check" && o.command != "plugins" && o.command != "compare") {
+    throw InputError("unknown command '" + o.command + "' (commands: run, check, compare, plugins; see pdsim --help)");
   }
   Registry registry;
   load_plugins(registry, o);
   if (o.command == "plugins") return cli::command_plugins(registry, o);
   if (o.command == "check") return command_check(registry, o);
+  if (o.command == "compare") return cli::command_compare(registry, o);
   return command_run(registry, o);
 }
 

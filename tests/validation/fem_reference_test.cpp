@@ -56,7 +56,7 @@ TEST_P(FemVsCalculix, FieldWithinPointThreePercent) {
                                  {"material.orientation_deg=" + std::to_string(c.gamma_deg),
                                   "lattice.horizon_factor=1.5", "reference.type=fem"},
                                  plugins());
-  const Solved s = solve_fem(scene);
+  Solved s = solve_fem(scene);
   const PointReference ref = read_reference_csv(shared_path(std::string("reference/fem/") + c.csv));
   ASSERT_EQ(ref.points.size(), 5151u);  // 101 x 51 nodes every 0.2 um
   const FieldError e = compare_with_points(*s.model, s.solution, ref);
@@ -65,6 +65,20 @@ TEST_P(FemVsCalculix, FieldWithinPointThreePercent) {
   EXPECT_LT(e.rel_l2, 3e-3) << "gamma " << c.gamma_deg << " deg";
   std::printf("[ fem      ] gamma %g deg: relative L2 vs CalculiX %.3e, %zu dofs, %.2f s\n", c.gamma_deg, e.rel_l2,
               s.solution.dofs, s.solution.wall_seconds);
+  // The PD path of the comparison: a lattice field (here the FEM's own
+  // values at the points, the clamp layers at rest) interpolated bilinearly
+  // at the CSV points.  What remains is the interpolation error, O(dx^2).
+  Model& m = *s.model;
+  for (auto cell : m.points) {
+    const bool body = m.grid.kind(cell) == PointKind::Material;
+    m.fields.ux[cell] = body ? s.solution.ux[cell] : 0.0;
+    m.fields.uy[cell] = body ? s.solution.uy[cell] : 0.0;
+  }
+  const FieldError lattice = compare_with_points(m, ref);
+  EXPECT_EQ(lattice.points, ref.points.size());
+  EXPECT_LT(lattice.rel_l2, 1e-3);
+  std::printf("[ fem      ] gamma %g deg: its lattice values interpolated at the CSV points: relative L2 %.3e\n",
+              c.gamma_deg, lattice.rel_l2);
   if (c.gamma_deg == 0.0) {
     // SPEC 12: ux(10 um, 0) = 22.418 nm.
     const Vec2 tip = s.solution.displacement_at({10.0e-6, 0.0});

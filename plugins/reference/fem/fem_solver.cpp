@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <memory>
+
+#include <sys/mman.h>
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/util/eigen.hpp"
@@ -52,9 +56,35 @@ std::vector<double> diagonal(const LinearSystem& sys) {
 }
 
 struct Front {
-  int first = 0, count = 0;  // own equations [first, first + count)
+  int first = 0, count = 0;   // own equations [first, first + count)
   std::vector<int> boundary;  // outline equations, ascending
-  Eigen::MatrixXd L11, L21;
+  std::size_t factor = 0;     // offset of L11 (count^2) then L21 (boundary x count) in the factor arena
+  int rows() const { return count + static_cast<int>(boundary.size()); }
+};
+
+using Map = Eigen::Map<Eigen::MatrixXd>;
+
+// Uninitialised doubles for the factor and the fronts, on transparent huge
+// pages where the kernel offers them: on this kind of (virtual) machine a
+// page fault per 4 KiB costs about as much as the factorisation itself.
+class Arena {
+ public:
+  explicit Arena(std::size_t n) {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    const std::size_t bytes = std::max<std::size_t>(1, (n * sizeof(double) + kHuge - 1) / kHuge) * kHuge;
+    data_.reset(static_cast<double*>(std::aligned_alloc(kHuge, bytes)));
+    if (!data_) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    (void)madvise(data_.get(), bytes, MADV_HUGEPAGE);  // only a hint
+#endif
+  }
+  double* data() { return data_.get(); }
+
+ private:
+  struct Free {
+    void operator()(double* p) const { std::free(p); }
+  };
+  std::unique_ptr<double, Free> data_;
 };
 
 }  // namespace
@@ -73,30 +103,52 @@ std::vector<double> solve_multifrontal(const LinearSystem& sys, const std::vecto
   const int ne = mesh.element().nodes(), nd = 2 * ne;
   const std::vector<double> kdiag = diagonal(sys);
 
+  // Sizes first, so that three arenas hold everything: the factor, one front
+  // at a time, and the update matrices, which live on a stack (children are
+  // finished just before their parent).  Fresh memory for every front costs
+  // more in page faults than the arithmetic.
   std::vector<Front> fronts(boxes.size());
-  std::vector<Eigen::MatrixXd> update(boxes.size());  // Schur complement for the parent, lower triangle
-  std::vector<int> local(static_cast<std::size_t>(sys.equations), -1);  // equation -> row of the current front
+  std::size_t factor_size = 0, front_size = 0, stack_size = 0, stack_peak = 0;
   int next = 0;
-  int nodes[Element::kMaxNodes];
-  int rows[2 * Element::kMaxNodes];
   for (std::size_t b = 0; b < boxes.size(); ++b) {
-    const DissectionBox& box = boxes[b];
     Front& f = fronts[b];
-    const std::vector<int> own = equations_of(box.own, eq);
+    const std::vector<int> own = equations_of(boxes[b].own, eq);
     f.first = next;
     f.count = static_cast<int>(own.size());
     for (std::size_t k = 0; k < own.size(); ++k) {
       if (own[k] != next + static_cast<int>(k)) throw std::logic_error("fem: equations not numbered by box");
     }
     next += f.count;
-    f.boundary = equations_of(box.boundary, eq);
+    f.boundary = equations_of(boxes[b].boundary, eq);
     std::sort(f.boundary.begin(), f.boundary.end());
+    const std::size_t no = static_cast<std::size_t>(f.count), nb = f.boundary.size(), m = no + nb;
+    f.factor = factor_size;
+    factor_size += no * m;
+    front_size = std::max(front_size, m * m);
+    if (!boxes[b].leaf()) {
+      for (int child : boxes[b].child) stack_size -= fronts[child].boundary.size() * fronts[child].boundary.size();
+    }
+    stack_size += nb * nb;
+    stack_peak = std::max(stack_peak, stack_size);
+  }
+  if (next != sys.equations) throw std::logic_error("fem: the boxes miss equations");
+  Arena factor(factor_size), front(front_size), stack(stack_peak);
+  std::vector<std::size_t> update_at(boxes.size(), 0);  // offset of a box's update matrix on the stack
+  std::size_t top = 0;
+
+  std::vector<int> local(static_cast<std::size_t>(sys.equations), -1);  // equation -> row of the current front
+  int nodes[Element::kMaxNodes];
+  int rows[2 * Element::kMaxNodes];
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const DissectionBox& box = boxes[b];
+    const Front& f = fronts[b];
     const int no = f.count, nb = static_cast<int>(f.boundary.size()), m = no + nb;
     for (int k = 0; k < no; ++k) local[f.first + k] = k;
     for (int k = 0; k < nb; ++k) local[f.boundary[k]] = no + k;
 
     // Gather the front (lower triangle).
-    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(m, m);
+    Map F(front.data(), m, m);
+    F.setZero();
     auto add = [&](int r, int c, double v) {
       if (r >= c) F(r, c) += v;
       else F(c, r) += v;
@@ -123,59 +175,68 @@ std::vector<double> solve_multifrontal(const LinearSystem& sys, const std::vecto
     } else {
       for (int child : box.child) {
         const std::vector<int>& cb = fronts[child].boundary;
-        Eigen::MatrixXd& U = update[child];
-        for (int c = 0; c < static_cast<int>(cb.size()); ++c) {
+        const int n = static_cast<int>(cb.size());
+        const Map U(stack.data() + update_at[child], n, n);
+        for (int c = 0; c < n; ++c) {
           const int lc = local[cb[c]];
           if (lc < 0) throw std::logic_error("fem: a child's outline is not in its parent's front");
-          for (int r = c; r < static_cast<int>(cb.size()); ++r) add(local[cb[r]], lc, U(r, c));
+          for (int r = c; r < n; ++r) add(local[cb[r]], lc, U(r, c));
         }
-        U.resize(0, 0);
       }
+      // The second child's update is on top of the first's.
+      top = update_at[box.child[0]];
     }
     for (int k = 0; k < no; ++k) local[f.first + k] = -1;
     for (int k = 0; k < nb; ++k) local[f.boundary[k]] = -1;
 
-    // Eliminate the own unknowns.
-    f.L11 = F.topLeftCorner(no, no);
+    // Eliminate the own unknowns: L11 L11^T = F11, L21 = F21 L11^-T, and
+    // the update F22 - L21 L21^T for the parent.
+    Map L11(factor.data() + f.factor, no, no), L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
+    L11 = F.topLeftCorner(no, no);
     if (no > 0) {
-      Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(f.L11);
+      Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L11);
       if (llt.info() != Eigen::Success) throw_singular();
       for (int k = 0; k < no; ++k) {
-        const double piv = f.L11(k, k) * f.L11(k, k);
-        if (!(piv > kSingularPivot * kdiag[f.first + k])) throw_singular();
+        if (!(L11(k, k) * L11(k, k) > kSingularPivot * kdiag[f.first + k])) throw_singular();
       }
     }
-    f.L21 = F.bottomLeftCorner(nb, no);
-    if (no > 0 && nb > 0) f.L11.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(f.L21);
+    L21 = F.bottomLeftCorner(nb, no);
+    if (no > 0 && nb > 0) L11.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(L21);
+    update_at[b] = top;
     if (nb > 0) {
-      update[b] = F.bottomRightCorner(nb, nb);
-      if (no > 0) update[b].selfadjointView<Eigen::Lower>().rankUpdate(f.L21, -1.0);
+      Map U(stack.data() + top, nb, nb);
+      U = F.bottomRightCorner(nb, nb);
+      if (no > 0) U.selfadjointView<Eigen::Lower>().rankUpdate(L21, -1.0);
+      top += static_cast<std::size_t>(nb) * nb;
     }
     facts.factor_entries += 0.5 * no * (no + 1) + static_cast<double>(no) * nb;
   }
-  if (next != sys.equations) throw std::logic_error("fem: the boxes miss equations");
 
   // L y = rhs, then L^T x = y.
   std::vector<double> x = rhs;
   Eigen::VectorXd xb;
   for (const Front& f : fronts) {
-    if (f.count == 0) continue;
-    Eigen::Map<Eigen::VectorXd> xo(x.data() + f.first, f.count);
-    f.L11.triangularView<Eigen::Lower>().solveInPlace(xo);
-    if (f.boundary.empty()) continue;
-    xb.noalias() = f.L21 * xo;
-    for (std::size_t k = 0; k < f.boundary.size(); ++k) x[f.boundary[k]] -= xb[static_cast<Eigen::Index>(k)];
+    const int no = f.count, nb = static_cast<int>(f.boundary.size());
+    if (no == 0) continue;
+    const Map L11(factor.data() + f.factor, no, no), L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
+    Eigen::Map<Eigen::VectorXd> xo(x.data() + f.first, no);
+    L11.triangularView<Eigen::Lower>().solveInPlace(xo);
+    if (nb == 0) continue;
+    xb.noalias() = L21 * xo;
+    for (int k = 0; k < nb; ++k) x[f.boundary[k]] -= xb[k];
   }
   for (auto it = fronts.rbegin(); it != fronts.rend(); ++it) {
     const Front& f = *it;
-    if (f.count == 0) continue;
-    Eigen::Map<Eigen::VectorXd> xo(x.data() + f.first, f.count);
-    if (!f.boundary.empty()) {
-      xb.resize(static_cast<Eigen::Index>(f.boundary.size()));
-      for (std::size_t k = 0; k < f.boundary.size(); ++k) xb[static_cast<Eigen::Index>(k)] = x[f.boundary[k]];
-      xo.noalias() -= f.L21.transpose() * xb;
+    const int no = f.count, nb = static_cast<int>(f.boundary.size());
+    if (no == 0) continue;
+    const Map L11(factor.data() + f.factor, no, no), L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
+    Eigen::Map<Eigen::VectorXd> xo(x.data() + f.first, no);
+    if (nb > 0) {
+      xb.resize(nb);
+      for (int k = 0; k < nb; ++k) xb[k] = x[f.boundary[k]];
+      xo.noalias() -= L21.transpose() * xb;
     }
-    f.L11.transpose().triangularView<Eigen::Upper>().solveInPlace(xo);
+    L11.transpose().triangularView<Eigen::Upper>().solveInPlace(xo);
   }
   facts.factor_seconds = seconds_since(t0);
   return x;

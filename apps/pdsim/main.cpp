@@ -76,7 +76,10 @@ int command_run(const Registry& registry, const cli::Options& o) {
   return code;
 }
 
-int dispatch(const cli::Options& o) {
+// The registry is owned by main() so that it, and the plugin libraries,
+// outlive the exception handlers: a message thrown from a plugin is read
+// while its library is still loaded.
+int dispatch(const cli::Options& o, Registry& registry) {
   if (o.version) {
     std::cout << "pdsim 0.1.0 (plugin ABI " << kPluginAbiVersion << ")\n";
     return kExitOk;
@@ -88,7 +91,6 @@ int dispatch(const cli::Options& o) {
   if (o.command != "run" && o.command != "check" && o.command != "plugins" && o.command != "compare") {
     throw InputError("unknown command '" + o.command + "' (commands: run, check, compare, plugins; see pdsim --help)");
   }
-  Registry registry;
   load_plugins(registry, o);
   if (o.command == "plugins") return cli::command_plugins(registry, o);
   if (o.command == "check") return command_check(registry, o);
@@ -99,8 +101,9 @@ int dispatch(const cli::Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  Registry registry;
   try {
-    return dispatch(cli::parse(argc, argv));
+    return dispatch(cli::parse(argc, argv), registry);
   } catch (const InputError& e) {
     for (const auto& m : e.messages()) std::cerr << m << "\n";
     if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";

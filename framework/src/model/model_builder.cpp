@@ -245,7 +245,10 @@ void ModelBuilder::apply_boundaries() {
       for (const auto& comp : b.strings("components")) {
         (comp == "x" ? grp.constrain_x : grp.constrain_y) = true;
       }
-      if (grp.type == BoundaryType::Velocity) grp.velocity = b.vec2("velocity");
+      if (grp.type == BoundaryType::Velocity) {
+        grp.velocity = b.vec2("velocity");
+        grp.ramp_time = b.real("ramp_time");
+      }
       const unsigned char bits = (grp.constrain_x ? kConstrainX : 0) | (grp.constrain_y ? kConstrainY : 0);
       for (auto c : grp.cells) {
         if (m_->constrained[c] & bits) {

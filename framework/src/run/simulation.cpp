@@ -146,20 +146,22 @@ void Simulation::apply_boundary_conditions(double t) {
           if (b.constrain_y) f.uy[c] = 0.0;
         }
         break;
-      case BoundaryType::Velocity:
+      case BoundaryType::Velocity: {
+        const double s = b.ramp_scale(t), d = b.ramp_integral(t);
         for (auto c : b.cells) {
           if (b.constrain_x) {
-            f.ux[c] = b.velocity.x * t;
-            if (!f.vx.empty()) f.vx[c] = b.velocity.x;
+            f.ux[c] = b.velocity.x * d;
+            if (!f.vx.empty()) f.vx[c] = b.velocity.x * s;
           }
           if (b.constrain_y) {
-            f.uy[c] = b.velocity.y * t;
-            if (!f.vy.empty()) f.vy[c] = b.velocity.y;
+            f.uy[c] = b.velocity.y * d;
+            if (!f.vy.empty()) f.vy[c] = b.velocity.y * s;
           }
         }
         break;
+      }
       case BoundaryType::Traction: {
-        const double s = b.traction_scale(t) / dx;  // body force traction / dx (SPEC 8)
+        const double s = b.ramp_scale(t) / dx;  // body force traction / dx (SPEC 8)
         for (auto c : b.cells) {
           f.bx[c] += s * b.traction.x;
           f.by[c] += s * b.traction.y;
@@ -222,14 +224,15 @@ double Simulation::boundary_power(const BoundaryGroup& b) const {
   const double V = m.cell_volume();
   double p = 0.0;
   if (b.type == BoundaryType::Traction) {
-    const double s = b.traction_scale(summary_.time) / m.grid.dx();
+    const double s = b.ramp_scale(summary_.time) / m.grid.dx();
     for (auto c : b.cells) p += V * s * (b.traction.x * f.vx[c] + b.traction.y * f.vy[c]);
   } else if (b.type == BoundaryType::Velocity) {
     // The driven layers do work through their reaction forces: the agent
     // holding them applies -f V.
+    const double s = b.ramp_scale(summary_.time);
     for (auto c : b.cells) {
-      if (b.constrain_x) p -= V * f.fx[c] * b.velocity.x;
-      if (b.constrain_y) p -= V * f.fy[c] * b.velocity.y;
+      if (b.constrain_x) p -= V * f.fx[c] * b.velocity.x * s;
+      if (b.constrain_y) p -= V * f.fy[c] * b.velocity.y * s;
     }
   }
   return p;

@@ -45,6 +45,8 @@ Schema boundary_variants() {
       .with_doc("prescribed components");
   velocity.integer("layers").at_least(0).at_most(64).with_default(std::int64_t{3}).with_doc(
       "fictitious layers added outside the body (0: drive the outermost body column)");
+  velocity.real("ramp_time").with_unit("s").at_least(0.0).with_default(0.0).with_doc(
+      "the velocity rises linearly over this time, which avoids the stress wave of a sudden start (0: at once)");
 
   Schema traction;
   traction.vec2("traction").with_unit("Pa").make_required().with_doc(

@@ -15,10 +15,15 @@ enum ExitCode : int {
   kExitSigterm = 143,
 };
 
+// The classes below have their destructors defined in the framework library
+// (errors.cpp), which anchors their vtables there: an exception thrown by a
+// plugin stays valid after the plugin's library is unloaded.
+
 // Bad input: a scene, an override, a plugin library.  Carries one or more
 // fully formatted messages ("file:line:col: ..."), all of which are printed.
 class InputError : public std::runtime_error {
  public:
+  ~InputError() override;
   explicit InputError(std::string message)
       : std::runtime_error(message), messages_{std::move(message)} {}
   explicit InputError(std::vector<std::string> messages)
@@ -34,6 +39,7 @@ class InputError : public std::runtime_error {
 class PluginError : public InputError {
  public:
   using InputError::InputError;
+  ~PluginError() override;
 };
 
 // The run failed numerically: NaN/Inf or an unstable step.  The message names
@@ -41,12 +47,14 @@ class PluginError : public InputError {
 class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~NumericalError() override;
 };
 
 // An output file or directory could not be written.
 class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~OutputError() override;
 };
 
 }  // namespace pdsim

@@ -18,13 +18,19 @@ struct BoundaryGroup {
   bool constrain_x = false, constrain_y = false;
   Vec2 velocity{};   // Velocity
   Vec2 traction{};   // Traction (Pa); acts as body force traction / dx
-  double ramp_time = 0.0;
+  double ramp_time = 0.0;  // traction or velocity rises linearly from 0 over this time
   // Work done on the body so far (J): traction work, or the work of the
   // driven layers through their reaction forces.
   double work = 0.0;
   double last_power = 0.0;
   bool prescribes_motion() const { return type != BoundaryType::Traction; }
-  double traction_scale(double t) const { return ramp_time > 0.0 && t < ramp_time ? t / ramp_time : 1.0; }
+  // Fraction of the full load (traction or velocity) reached at time t.
+  double ramp_scale(double t) const { return ramp_time > 0.0 && t < ramp_time ? t / ramp_time : 1.0; }
+  // Time integral of ramp_scale: displacement of a driven layer per unit velocity.
+  double ramp_integral(double t) const {
+    if (ramp_time <= 0.0) return t;
+    return t < ramp_time ? 0.5 * t * t / ramp_time : t - 0.5 * ramp_time;
+  }
 };
 
 // Per-cell constraint bits.

@@ -1,0 +1,107 @@
+// Google Benchmark cases of the bond kernels: one force evaluation (for the
+// state-based models the dilatation pass plus the force pass) on a square
+// lattice, reported as bond visits per second (bonds x evaluations / time),
+// the figure LAMMPS' peri/lps is compared with (ARCHITECTURE.md).
+//   build/bin/pdsim_bench --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <random>
+#include <string>
+
+#include "pdsim/model/model.hpp"
+#include "pdsim/plugin/registry.hpp"
+#include "pdsim/scene/scene.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace {
+
+using namespace pdsim;
+
+const Registry& registry() {
+  static const std::unique_ptr<Registry> r = [] {
+    auto reg = std::make_unique<Registry>();
+    reg->load_directory(PDSIM_PLUGIN_DIR);
+    return reg;
+  }();
+  return *r;
+}
+
+const char* material(int which) {
+  switch (which) {
+    case 0: return "type = \"bb_isotropic\"\nyoungs_modulus = 200e9\ndensity = 7800.0\nenergy_release_rate = 1e4\n";
+    case 1: return "type = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = 7800.0\nenergy_release_rate = 1e4\n";
+    case 2: return "type = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\nfracture_toughness = 58.4e6\norientation_deg = 30.0\n";
+    default: return "type = \"bb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\nfracture_toughness = 58.4e6\norientation_deg = 0.0\n";
+  }
+}
+const char* kNames[] = {"bb_isotropic", "osb_isotropic", "osb_cubic", "bb_cubic"};
+
+struct Fixture {
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Model> model;
+};
+
+Fixture make(int which, int n, double m, bool damage) {
+  const std::string L = format_real(n * 1e-3);
+  const std::string text = "[scene]\nthickness = 1e-3\n[lattice]\nspacing = 1e-3\nhorizon_factor = " + format_real(m) +
+                           "\n[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [" + L + ", " + L +
+                           "]\n[material]\n" + material(which) + (damage ? "[damage]\ntype = \"critical_stretch\"\n" : "") +
+                           "[solver]\ntype = \"velocity_verlet\"\nsteps = 0\n";
+  Fixture f;
+  f.scene = std::make_unique<Scene>(load_scene_text(text, "bench.toml", {}, registry()));
+  f.model = Model::build(*f.scene, registry(), ModelNeeds{true});
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1e-7, 1e-7);  // small random field: no bond breaks
+  for (auto c : f.model->points) {
+    f.model->fields.ux[c] = u(rng);
+    f.model->fields.uy[c] = u(rng);
+  }
+  return f;
+}
+
+void report(benchmark::State& state, const Model& m) {
+  state.counters["bond_visits_per_s"] =
+      benchmark::Counter(static_cast<double>(m.bonds.bond_count) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["bonds"] = static_cast<double>(m.bonds.bond_count);
+}
+
+// args: model, points per side, horizon factor x 10, damage
+void BM_Force(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  Fixture f = make(which, static_cast<int>(state.range(1)), state.range(2) / 10.0, state.range(3) != 0);
+  state.SetLabel(kNames[which]);
+  for (auto _ : state) {
+    f.model->internal_force(state.range(3) != 0);
+    benchmark::DoNotOptimize(f.model->fields.fx.data());
+  }
+  report(state, *f.model);
+}
+
+void BM_LinearForce(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  Fixture f = make(which, static_cast<int>(state.range(1)), state.range(2) / 10.0, false);
+  state.SetLabel(kNames[which]);
+  Fields& fl = f.model->fields;
+  for (auto _ : state) {
+    f.model->linear_force(fl.ux.data(), fl.uy.data(), fl.fx.data(), fl.fy.data());
+    benchmark::DoNotOptimize(fl.fx.data());
+  }
+  report(state, *f.model);
+}
+
+void ForceArgs(benchmark::internal::Benchmark* b) {
+  for (int which = 0; which < 4; ++which) {
+    b->Args({which, 250, 30, 0});
+    b->Args({which, 250, 60, 0});
+    b->Args({which, 250, 60, 1});
+  }
+  b->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_Force)->Apply(ForceArgs);
+BENCHMARK(BM_LinearForce)->Args({1, 250, 60, 0})->Args({2, 250, 60, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

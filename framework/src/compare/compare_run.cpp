@@ -1,0 +1,98 @@
+#include "pdsim/compare/compare_run.hpp"
+
+#include "pdsim/core/errors.hpp"
+#include "pdsim/interfaces/integrator.hpp"
+#include "pdsim/interfaces/reference.hpp"
+#include "pdsim/output/atomic_file.hpp"
+#include "pdsim/plugin/registry.hpp"
+#include "pdsim/scene/scene.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace pdsim {
+
+Scene load_compare_scene(const std::string& path, const std::vector<std::string>& overrides,
+                         const Registry& registry) {
+  // Every return is a fresh prvalue: a Scene must not be copied or moved,
+  // since its context points into its own tables.
+  if (load_scene(path, overrides, registry).has("reference")) return load_scene(path, overrides, registry);
+  registry.require(PluginKind::Reference, kDefaultReference);
+  std::vector<std::string> with_reference = overrides;
+  std::string dflt = "reference.type=";
+  dflt.append(kDefaultReference);
+  with_reference.push_back(dflt);
+  return load_scene(path, with_reference, registry);
+}
+
+CompareOutcome run_comparison(const Scene& scene, const Registry& registry, const RunOptions& options) {
+  CompareOutcome out;
+  // Refuse what cannot be compared before the PD run costs anything.
+  const Params solver = scene.section("solver");
+  const auto integrator =
+      registry.create<Integrator>(PluginKind::Integrator, solver.string("type"), {solver, scene.context()});
+  if (!integrator->is_static()) {
+    solver.fail("type", "pdsim compare compares static solutions, but solver '" + solver.string("type") +
+                            "' integrates in time; choose a static solver (e.g. --set solver.type=adr)");
+  }
+  const Params reference = scene.section("reference");
+  const auto ref_solver = registry.create<ReferenceSolver>(PluginKind::Reference, reference.string("type"),
+                                                           {reference, scene.context()});
+
+  out.dir = options.out_dir.empty() ? std::filesystem::path(scene.section("output").string("directory"))
+                                    : std::filesystem::path(options.out_dir);
+  Simulation sim(scene, registry, options);
+  out.exit_code = sim.run();
+  const RunSummary& s = sim.summary();
+  out.summary = s;
+  for (std::size_t i = scene.warnings().size(); i < s.warnings.size(); ++i) out.warnings.push_back(s.warnings[i]);
+  if (out.exit_code != kExitOk) return out;  // interrupted: nothing to compare
+  if (!s.converged) {
+    out.warnings.push_back("the PD solver did not converge (residual " + format_sig(s.residual, 3) +
+                           "); the comparison shows the unconverged state");
+  }
+
+  const Model& model = sim.model();
+  ReferenceSolution ref;
+  try {
+    ref = ref_solver->solve(model);
+  } catch (const InputError& e) {
+    // Copied here: the exception object's code lives in the plugin library,
+    // which may be unloaded before the caller catches it (ARCHITECTURE.md).
+    throw InputError(e.messages());
+  } catch (const NumericalError& e) {
+    throw NumericalError(e.what());
+  } catch (const std::exception& e) {
+    std::string msg = "reference plugin '";
+    msg.append(reference.string("type")).append("' failed: ").append(e.what());
+    throw PluginError(msg);
+  }
+
+  ComparisonReport& report = out.report;
+  report.scene = s.scene;
+  report.scene_file = s.scene_file;
+  report.material = s.material;
+  report.pd_solver = s.solver;
+  report.reference = reference.string("type");
+  report.points = s.points;
+  report.bonds = s.bonds;
+  report.iterations = s.iterations;
+  report.converged = s.converged;
+  report.residual = s.residual;
+  report.dofs = ref.dofs;
+  report.pd_wall_seconds = s.wall_seconds;
+  report.reference_wall_seconds = ref.wall_seconds;
+  report.reference_figures = ref.figures;
+  compare_solutions(model, ref, probe_lines(scene.section("output")), report);
+
+  std::string stem = std::filesystem::path(scene.file()).stem().string();
+  if (stem.empty()) stem = "scene";
+  write_reference_frames(out.dir / report.reference, stem, ref);
+  std::string title = s.scene;
+  title.append(": |u_pd - u_").append(report.reference).append("| / max |u_").append(report.reference);
+  title.append("|, relative L2 ").append(format_sig(100.0 * report.field.rel_l2, 3)).append(" %");
+  write_error_picture(out.dir / "error.png", model, ref, title);
+  write_file_atomic(out.dir / "compare.json", comparison_json(report));
+  out.compared = true;
+  return out;
+}
+
+}  // namespace pdsim

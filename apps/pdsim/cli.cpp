@@ -19,8 +19,10 @@ po::options_description visible_options() {
       ("out", po::value<std::string>(), "DIR: output directory (overrides output.directory)")  //
       ("threads", po::value<int>(), "N: OpenMP threads (default: all cores)")           //
       ("plugin-path", po::value<std::vector<std::string>>()->composing(), "DIR: also load plugins from DIR")  //
-      ("resume", "run: continue from the newest complete checkpoint in the output directory")  //
+      ("resume", "run: continue from the newest complete checkpoint in the output directory; study: keep the "
+                 "cases that completed")  //
       ("quiet", "no progress line")                                                     //
+      ("verbose", "study: show each run's progress line and warnings")                  //
       ("help,h", "this help")                                                           //
       ("version", "print the version");
   return d;
@@ -37,6 +39,9 @@ std::string usage() {
         "  pdsim compare SCENE.toml [--set KEY=VALUE]... [--out DIR] [--threads N]\n"
         "                                                run a static scene and its [reference] solver (default\n"
         "                                                fem); writes compare.json, error.png, fem/ too\n"
+        "  pdsim study STUDY.toml [--set KEY=VALUE]... [--out DIR] [--threads N] [--resume] [--verbose]\n"
+        "                                                run every case of a study (docs/studies.md); writes\n"
+        "                                                results.csv, report.md, plots/ and cases/<n>_<name>/\n"
         "  pdsim plugins [NAME]                          list plugins, or one plugin's parameters\n\n"
      << visible_options()
      << "\nExit codes: 0 success, 2 invalid input (scene, override, plugin), 3 numerical failure,\n"
@@ -68,6 +73,7 @@ Options parse(int argc, char** argv) {
   if (vm.count("plugin-path")) o.plugin_paths = vm["plugin-path"].as<std::vector<std::string>>();
   o.resume = vm.count("resume") > 0;
   o.quiet = vm.count("quiet") > 0;
+  o.verbose = vm.count("verbose") > 0;
   o.help = vm.count("help") > 0;
   o.version = vm.count("version") > 0;
   return o;

@@ -1,4 +1,7 @@
 #pragma once
+#include <string>
+#include <vector>
+
 #include "cli.hpp"
 
 namespace pdsim {
@@ -9,5 +12,7 @@ namespace pdsim::cli {
 
 int command_plugins(const Registry& registry, const Options& o);
 int command_compare(const Registry& registry, const Options& o);
+// argv: the command line as given, for the commands of report.md.
+int command_study(const Registry& registry, const Options& o, const std::vector<std::string>& argv);
 
 }  // namespace pdsim::cli

@@ -79,7 +79,7 @@ int command_run(const Registry& registry, const cli::Options& o) {
 // The registry is owned by main() so that it, and the plugin libraries,
 // outlive the exception handlers: a message thrown from a plugin is read
 // while its library is still loaded.
-int dispatch(const cli::Options& o, Registry& registry) {
+int dispatch(const cli::Options& o, Registry& registry, const std::vector<std::string>& argv) {
   if (o.version) {
     std::cout << "pdsim 0.1.0 (plugin ABI " << kPluginAbiVersion << ")\n";
     return kExitOk;
@@ -88,13 +88,16 @@ int dispatch(const cli::Options& o, Registry& registry) {
     std::cout << cli::usage();
     return o.help ? kExitOk : kExitInvalidInput;
   }
-  if (o.command != "run" && o.command != "check" && o.command != "plugins" && o.command != "compare") {
-    throw InputError("unknown command '" + o.command + "' (commands: run, check, compare, plugins; see pdsim --help)");
+  if (o.command != "run" && o.command != "check" && o.command != "plugins" && o.command != "compare" &&
+      o.command != "study") {
+    throw InputError("unknown command '" + o.command +
+                     "' (commands: run, check, compare, study, plugins; see pdsim --help)");
   }
   load_plugins(registry, o);
   if (o.command == "plugins") return cli::command_plugins(registry, o);
   if (o.command == "check") return command_check(registry, o);
   if (o.command == "compare") return cli::command_compare(registry, o);
+  if (o.command == "study") return cli::command_study(registry, o, argv);
   return command_run(registry, o);
 }
 
@@ -103,7 +106,7 @@ int dispatch(const cli::Options& o, Registry& registry) {
 int main(int argc, char** argv) {
   Registry registry;
   try {
-    return dispatch(cli::parse(argc, argv), registry);
+    return dispatch(cli::parse(argc, argv), registry, std::vector<std::string>(argv, argv + argc));
   } catch (const InputError& e) {
     for (const auto& m : e.messages()) std::cerr << m << "\n";
     if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";

@@ -26,6 +26,15 @@ set(PDSIM_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/pdsim/plugins)
 set(PDSIM_TEST_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/lib/pdsim/test-plugins)
 
 add_compile_options(-Wall -Wextra)
+# The bond kernels call std::sqrt in their inner loops; without errno
+# semantics GCC turns them into vector square roots (vsqrtpd).  Nothing in
+# pdsim reads errno after a math call.
+add_compile_options(-fno-math-errno)
+# No contraction of a*b+c into FMA: the two ends of a bond compute its
+# extension in different loops (vector body, remainder, deep or shallow
+# segment) and must get bitwise the same number, or a bond could break on
+# one side only.  Contraction makes the result depend on the code path.
+add_compile_options(-ffp-contract=off)
 if(PDSIM_ARCH STREQUAL "native")
   add_compile_options(-march=native)
 elseif(PDSIM_ARCH STREQUAL "portable")

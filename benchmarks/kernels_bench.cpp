@@ -67,12 +67,14 @@ void report(benchmark::State& state, const Model& m) {
 }
 
 // args: model, points per side, horizon factor x 10, damage
+// args: model, points per side, horizon factor x 10, damage (0 none, 1 on,
+// 2 bond state allocated but the damage test skipped)
 void BM_Force(benchmark::State& state) {
   const int which = static_cast<int>(state.range(0));
   Fixture f = make(which, static_cast<int>(state.range(1)), state.range(2) / 10.0, state.range(3) != 0);
   state.SetLabel(kNames[which]);
   for (auto _ : state) {
-    f.model->internal_force(state.range(3) != 0);
+    f.model->internal_force(state.range(3) == 1);
     benchmark::DoNotOptimize(f.model->fields.fx.data());
   }
   report(state, *f.model);
@@ -95,11 +97,36 @@ void ForceArgs(benchmark::internal::Benchmark* b) {
     b->Args({which, 250, 30, 0});
     b->Args({which, 250, 60, 0});
     b->Args({which, 250, 60, 1});
+    b->Args({which, 250, 60, 2});
   }
   b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+// The s43 benchmark configuration of the performance issue: the paper's
+// polycrystal scene at 250 x 250 points, m = 6, osb_cubic with damage.
+void BM_S43(benchmark::State& state) {
+  static const std::string scene_path = std::string(PDSIM_SOURCE_DIR) + "/share/scenes/paper/s43_fe_poly_dynamic.toml";
+  Fixture f;
+  f.scene = std::make_unique<Scene>(load_scene(scene_path, {"lattice.spacing=2e-5"}, registry()));
+  f.model = Model::build(*f.scene, registry(), ModelNeeds{true});
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
+  for (auto c : f.model->points) {
+    f.model->fields.ux[c] = u(rng);
+    f.model->fields.uy[c] = u(rng);
+  }
+  for (auto _ : state) {
+    f.model->internal_force(true);
+    benchmark::DoNotOptimize(f.model->fields.fx.data());
+  }
+  report(state, *f.model);
+  std::size_t deep = 0;
+  for (const auto& s : f.model->bonds.segments) deep += s.deep ? s.length : 0;
+  state.counters["deep_fraction"] = static_cast<double>(deep) / f.model->points.size();
+}
+
 BENCHMARK(BM_Force)->Apply(ForceArgs);
+BENCHMARK(BM_S43)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LinearForce)->Args({1, 250, 60, 0})->Args({2, 250, 60, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -1,4 +1,8 @@
-// Kernels of the bond-based models (SPEC 3.3, 3.4).
+// Kernels of the bond-based models (SPEC 3.3, 3.4).  With the stored bond
+// stiffness k = c' w / |xi| (bond_system.hpp):
+//   force   f_k += k (|y| - |xi|) y / |y|            (f = w c' s e)
+//   linear  f_k += k (n . eta) n
+//   energy  W_k += 1/4 k (|y| - |xi|)^2              (1/4 c' w s^2 |xi|)
 #include <algorithm>
 #include <cmath>
 
@@ -21,30 +25,46 @@ struct ForcePass {
     alignas(64) double ax[kMaxSegmentLength] = {};
     alignas(64) double ay[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
-    const double* uxk = a.fields.ux + s.cell0;
-    const double* uyk = a.fields.uy + s.cell0;
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
     const bool damage = Bits && a.damage;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c,
-                                                      std::uint64_t word, int first, int last) {
-      const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
-      const double* uxj = uxk + lin;
-      const double* uyj = uyk + lin;
-      std::uint64_t broken = 0;
-      for (int i = first; i < last; ++i) {
-        const BondKinematics k = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-        const double cb = c.cb[i];
-        bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
-        if (damage) {
-          const bool brk = on && k.ext > c.ecrit[i];
-          broken |= static_cast<std::uint64_t>(brk) << (i & 63);
-          on = on && !brk;
+                                                              auto tag, const unsigned char* on, unsigned char* over, int first,
+                                                              int last) -> bool {
+      const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o];
+      const double* __restrict uxj = uxk + lin;
+      const double* __restrict uyj = uyk + lin;
+      if (damage) {
+        // See the state-based force pass: a cheap test, and a second loop
+        // only when a bond broke.
+        int any = 0;
+#pragma omp simd reduction(| : any)
+        for (int i = first; i < last; ++i) {
+          const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+          const bool alive = bond_on<Deep, Bits>(tag, on, c.cb[i], i);
+          const bool brk = b.ext > c.ecrit[i];
+          any |= static_cast<int>(alive & brk);
+          const double t = (alive & !brk) ? c.cb[i] * b.ext * b.inv_y : 0.0;
+          ax[i] += t * b.yx;
+          ay[i] += t * b.yy;
         }
-        // f = c' w s e = cb (ext / |xi|) (y / |y|)
-        const double t = on ? cb * il * k.ext * k.inv_y : 0.0;
-        ax[i] += t * k.yx;
-        ay[i] += t * k.yy;
+        if (any) {
+          for (int i = first; i < last; ++i) {
+            const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+            over[i] = bond_on<Deep, Bits>(tag, on, c.cb[i], i) && b.ext > c.ecrit[i];
+          }
+          return true;
+        }
+      } else {
+#pragma omp simd
+        for (int i = first; i < last; ++i) {
+          const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+          const double t = bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? c.cb[i] * b.ext * b.inv_y : 0.0;
+          ax[i] += t * b.yx;
+          ay[i] += t * b.yy;
+        }
       }
-      return broken;
+      return false;
     });
     std::copy(ax, ax + s.length, a.fields.fx + s.cell0);
     std::copy(ay, ay + s.length, a.fields.fy + s.cell0);
@@ -58,22 +78,22 @@ struct LinearPass {
     alignas(64) double ax[kMaxSegmentLength] = {};
     alignas(64) double ay[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
-    const double* uxk = a.fields.ux + s.cell0;
-    const double* uyk = a.fields.uy + s.cell0;
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c,
-                                                      std::uint64_t word, int first, int last) {
-      const double nx = st.nx[o], ny = st.ny[o], il = st.inv_length[o];
-      const double* uxj = uxk + lin;
-      const double* uyj = uyk + lin;
+                                                             auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      const double nx = st.nx[o], ny = st.ny[o];
+      const double* __restrict uxj = uxk + lin;
+      const double* __restrict uyj = uyk + lin;
+#pragma omp simd
       for (int i = first; i < last; ++i) {
-        const double cb = c.cb[i];
-        const bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
         // Linearised: s = n.eta / |xi|, e = n.
-        const double t = on ? cb * il * (nx * (uxj[i] - uxk[i]) + ny * (uyj[i] - uyk[i])) : 0.0;
+        const double t =
+            bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? c.cb[i] * (nx * (uxj[i] - uxk[i]) + ny * (uyj[i] - uyk[i])) : 0.0;
         ax[i] += t * nx;
         ay[i] += t * ny;
       }
-      return std::uint64_t{0};
+      return false;
     });
     std::copy(ax, ax + s.length, a.fields.fx + s.cell0);
     std::copy(ay, ay + s.length, a.fields.fy + s.cell0);
@@ -87,28 +107,26 @@ struct EnergyPass {
   void operator()(const Segment& s) const {
     alignas(64) double acc[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
-    const double* uxk = a.fields.ux + s.cell0;
-    const double* uyk = a.fields.uy + s.cell0;
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c,
-                                                      std::uint64_t word, int first, int last) {
-      const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
-      const double* uxj = uxk + lin;
-      const double* uyj = uyk + lin;
+                                                             auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o];
+      const double* __restrict uxj = uxk + lin;
+      const double* __restrict uyj = uyk + lin;
+#pragma omp simd
       for (int i = first; i < last; ++i) {
-        const BondKinematics k = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-        const double cb = c.cb[i];
-        const bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
-        // 1/4 c' w s^2 |xi| = 1/4 cb ext^2 / |xi|
-        acc[i] += on ? 0.25 * cb * il * k.ext * k.ext : 0.0;
+        const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+        acc[i] += bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? 0.25 * c.cb[i] * b.ext * b.ext : 0.0;
       }
-      return std::uint64_t{0};
+      return false;
     });
     std::copy(acc, acc + s.length, W + s.cell0);
   }
 };
 
 // Gershgorin row bound and diagonal of the linear stiffness K = -df/du.
-// For the bond (k, j): df_k/du_j = cb/|xi| n n^T and df_k/du_k = -cb/|xi| n n^T.
+// For the bond (k, j): df_k/du_j = k n n^T and df_k/du_k = -k n n^T.
 struct RowsPass {
   const KernelArgs& a;
   double* bound;
@@ -120,19 +138,17 @@ struct RowsPass {
     alignas(64) double dx[kMaxSegmentLength] = {}, dy[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t, const OffsetCoefs<Deep>& c,
-                                                      std::uint64_t word, int first, int last) {
-      const double nx = st.nx[o], ny = st.ny[o], il = st.inv_length[o];
+                                                             auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      const double nx = st.nx[o], ny = st.ny[o];
       const double an = std::abs(nx) + std::abs(ny);
       for (int i = first; i < last; ++i) {
-        const double cb = c.cb[i];
-        const bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
-        const double k = on ? cb * il : 0.0;
+        const double k = bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? c.cb[i] : 0.0;
         bx[i] += 2.0 * k * std::abs(nx) * an;
         by[i] += 2.0 * k * std::abs(ny) * an;
         dx[i] += k * nx * nx;
         dy[i] += k * ny * ny;
       }
-      return std::uint64_t{0};
+      return false;
     });
     for (int i = 0; i < s.length; ++i) {
       bound[s.cell0 + i] = std::max(bx[i], by[i]);
@@ -161,7 +177,7 @@ void BondBasedMaterial::force(const KernelArgs& a, Block block) const {
         a.list_alive[q] = 0;
         on = false;
       }
-      const double t = on ? l.cb[q] / l.length[q] * kin.ext * kin.inv_y : 0.0;
+      const double t = on ? l.cb[q] * kin.ext * kin.inv_y : 0.0;
       ax += t * kin.yx;
       ay += t * kin.yy;
     });
@@ -183,7 +199,7 @@ void BondBasedMaterial::linear_force(const KernelArgs& a, Block block) const {
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const double il = 1.0 / l.length[q], nx = l.xi_x[q] * il, ny = l.xi_y[q] * il;
       const double t =
-          on ? l.cb[q] * il * (nx * (a.fields.ux[j] - a.fields.ux[k]) + ny * (a.fields.uy[j] - a.fields.uy[k])) : 0.0;
+          on ? l.cb[q] * (nx * (a.fields.ux[j] - a.fields.ux[k]) + ny * (a.fields.uy[j] - a.fields.uy[k])) : 0.0;
       ax += t * nx;
       ay += t * ny;
     });
@@ -205,7 +221,7 @@ void BondBasedMaterial::energy_density(const KernelArgs& a, Block block, double*
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const BondKinematics kin = bond_kinematics(l.xi_x[q], l.xi_y[q], l.length[q], a.fields.ux[j] - a.fields.ux[k],
                                                  a.fields.uy[j] - a.fields.uy[k]);
-      acc += on ? 0.25 * l.cb[q] / l.length[q] * kin.ext * kin.ext : 0.0;
+      acc += on ? 0.25 * l.cb[q] * kin.ext * kin.ext : 0.0;
     });
     W[l.point[p]] = acc;
   }
@@ -225,7 +241,7 @@ void BondBasedMaterial::stiffness_rows(const KernelArgs& a, Block block, int pas
     double bx = 0, by = 0, dx = 0, dy = 0;
     list_loop(l, p, [&](std::ptrdiff_t, std::ptrdiff_t, std::size_t q, bool on) {
       const double il = 1.0 / l.length[q], nx = l.xi_x[q] * il, ny = l.xi_y[q] * il;
-      const double k = on ? l.cb[q] * il : 0.0, an = std::abs(nx) + std::abs(ny);
+      const double k = on ? l.cb[q] : 0.0, an = std::abs(nx) + std::abs(ny);
       bx += 2.0 * k * std::abs(nx) * an;
       by += 2.0 * k * std::abs(ny) * an;
       dx += k * nx * nx;

@@ -1,4 +1,10 @@
-// Kernels of the ordinary state-based models (SPEC 3.1, 3.2).
+// Kernels of the ordinary state-based models (SPEC 3.1, 3.2).  With the
+// stored weights g = Gd w / |xi| and k = b' w / |xi| (bond_system.hpp) and
+// the constants D = d delta, A = 2 a d delta, B = 4 delta:
+//   dilatation  theta_k = D sum_j g Lambda (|y| - |xi|)
+//   force       f_k    += [A g Lambda (theta_k + theta_j) + B k (|y| - |xi|)] y / |y|
+//   energy      W_k     = a theta_k^2 + delta sum_j k (|y| - |xi|)^2
+// and their linearisations (s = n.eta / |xi|, e = n, Lambda = 1).
 #include <algorithm>
 #include <cmath>
 
@@ -12,8 +18,6 @@ using namespace kernels;
 
 namespace {
 
-// The constant factors of SPEC 3.1: theta = D sum gd Lambda s,
-// f = [A gd/|xi| Lambda (theta_k + theta_j) + B cb s] e.
 struct Constants {
   double D;  // d delta
   double A;  // 2 a d delta
@@ -28,28 +32,27 @@ struct DilatationPass {
   void operator()(const Segment& s) const {
     alignas(64) double acc[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
-    const double* uxk = a.fields.ux + s.cell0;
-    const double* uyk = a.fields.uy + s.cell0;
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
-                                                      std::uint64_t word, int first, int last) {
+                                                             auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
-      const double nx = st.nx[o], ny = st.ny[o];
-      const double* uxj = uxk + lin;
-      const double* uyj = uyk + lin;
+      const double nx = st.nx[o], ny = st.ny[o], len2 = len * len;
+      const double* __restrict uxj = uxk + lin;
+      const double* __restrict uyj = uyk + lin;
+#pragma omp simd
       for (int i = first; i < last; ++i) {
-        const double gd = k.gd[i];
-        const bool on = Bits ? bit_set(word, i) : (Deep || k.cb[i] != 0.0);
         const double ex = uxj[i] - uxk[i], ey = uyj[i] - uyk[i];
         double v;
         if constexpr (Linear) {
-          v = gd * il * (nx * ex + ny * ey);
+          v = k.gd[i] * (nx * ex + ny * ey);
         } else {
           const BondKinematics b = bond_kinematics(xx, xy, len, ex, ey);
-          v = gd * il * bond_lambda(b, len, il) * b.ext;
+          v = k.gd[i] * (len2 + b.dot) * b.inv_y * il * b.ext;  // g Lambda ext
         }
-        acc[i] += on ? v : 0.0;
+        acc[i] += bond_on<Deep, Bits>(tag, on, k.cb[i], i) ? v : 0.0;
       }
-      return std::uint64_t{0};
+      return false;
     });
     for (int i = 0; i < s.length; ++i) a.fields.theta[s.cell0 + i] = c.D * acc[i];
   }
@@ -64,43 +67,66 @@ struct ForcePass {
     alignas(64) double ax[kMaxSegmentLength] = {};
     alignas(64) double ay[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
-    const double* uxk = a.fields.ux + s.cell0;
-    const double* uyk = a.fields.uy + s.cell0;
-    const double* thk = a.fields.theta + s.cell0;
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
+    const double* __restrict thk = a.fields.theta + s.cell0;
     const bool damage = !Linear && Bits && a.damage;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
-                                                      std::uint64_t word, int first, int last) {
+                                                              auto tag, const unsigned char* on, unsigned char* over, int first,
+                                                              int last) -> bool {
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
-      const double nx = st.nx[o], ny = st.ny[o];
-      const double* uxj = uxk + lin;
-      const double* uyj = uyk + lin;
-      const double* thj = thk + lin;
-      std::uint64_t broken = 0;
-      for (int i = first; i < last; ++i) {
-        const double gd = k.gd[i], cb = k.cb[i];
-        bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
-        const double ex = uxj[i] - uxk[i], ey = uyj[i] - uyk[i];
-        double fxb, fyb;
-        if constexpr (Linear) {
-          const double t = c.A * gd * il * (thk[i] + thj[i]) + c.B * cb * il * (nx * ex + ny * ey);
-          fxb = t * nx;
-          fyb = t * ny;
-        } else {
-          const BondKinematics b = bond_kinematics(xx, xy, len, ex, ey);
-          if (damage) {
-            const bool brk = on && b.ext > k.ecrit[i];
-            broken |= static_cast<std::uint64_t>(brk) << (i & 63);
-            on = on && !brk;
-          }
-          const double lambda = bond_lambda(b, len, il);
-          const double t = (c.A * gd * il * lambda * (thk[i] + thj[i]) + c.B * cb * il * b.ext) * b.inv_y;
-          fxb = t * b.yx;
-          fyb = t * b.yy;
+      const double nx = st.nx[o], ny = st.ny[o], len2 = len * len;
+      const double Ail = c.A * il, A = c.A, B = c.B;
+      const double* __restrict uxj = uxk + lin;
+      const double* __restrict uyj = uyk + lin;
+      const double* __restrict thj = thk + lin;
+      if constexpr (Linear) {
+#pragma omp simd
+        for (int i = first; i < last; ++i) {
+          const double ex = uxj[i] - uxk[i], ey = uyj[i] - uyk[i];
+          const double t = A * k.gd[i] * (thk[i] + thj[i]) + B * k.cb[i] * (nx * ex + ny * ey);
+          const bool live = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
+          ax[i] += live ? t * nx : 0.0;
+          ay[i] += live ? t * ny : 0.0;
         }
-        ax[i] += on ? fxb : 0.0;
-        ay[i] += on ? fyb : 0.0;
+      } else if (damage) {
+        // The damage test costs one compare and an OR: breaking is rare, and
+        // only then a second loop finds which bonds broke (the same
+        // arithmetic, so the same numbers: -ffp-contract=off).
+        int any = 0;
+#pragma omp simd reduction(| : any)
+        for (int i = first; i < last; ++i) {
+          const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+          const bool alive = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
+          const bool brk = b.ext > k.ecrit[i];
+          any |= static_cast<int>(alive & brk);
+          const double t =
+              (Ail * k.gd[i] * (len2 + b.dot) * b.inv_y * (thk[i] + thj[i]) + B * k.cb[i] * b.ext) * b.inv_y;
+          const bool live = alive & !brk;
+          ax[i] += live ? t * b.yx : 0.0;
+          ay[i] += live ? t * b.yy : 0.0;
+        }
+        if (any) {
+          for (int i = first; i < last; ++i) {
+            const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+            over[i] = bond_on<Deep, Bits>(tag, on, k.cb[i], i) && b.ext > k.ecrit[i];
+          }
+          return true;
+        }
+      } else {
+#pragma omp simd
+        for (int i = first; i < last; ++i) {
+          const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+          const double t =
+              (Ail * k.gd[i] * (len2 + b.dot) * b.inv_y * (thk[i] + thj[i]) + B * k.cb[i] * b.ext) * b.inv_y;
+          const bool live = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
+          ax[i] += live ? t * b.yx : 0.0;
+          ay[i] += live ? t * b.yy : 0.0;
+        }
       }
-      return broken;
+      (void)nx;
+      (void)ny;
+      return false;
     });
     std::copy(ax, ax + s.length, a.fields.fx + s.cell0);
     std::copy(ay, ay + s.length, a.fields.fy + s.cell0);
@@ -115,20 +141,19 @@ struct EnergyPass {
   void operator()(const Segment& s) const {
     alignas(64) double acc[kMaxSegmentLength] = {};
     const Stencil& st = a.bonds.stencil;
-    const double* uxk = a.fields.ux + s.cell0;
-    const double* uyk = a.fields.uy + s.cell0;
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
-                                                      std::uint64_t word, int first, int last) {
-      const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
-      const double* uxj = uxk + lin;
-      const double* uyj = uyk + lin;
+                                                             auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o];
+      const double* __restrict uxj = uxk + lin;
+      const double* __restrict uyj = uyk + lin;
+#pragma omp simd
       for (int i = first; i < last; ++i) {
-        const double cb = k.cb[i];
-        const bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
         const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-        acc[i] += on ? cb * il * b.ext * b.ext : 0.0;
+        acc[i] += bond_on<Deep, Bits>(tag, on, k.cb[i], i) ? k.cb[i] * b.ext * b.ext : 0.0;
       }
-      return std::uint64_t{0};
+      return false;
     });
     for (int i = 0; i < s.length; ++i) {
       const double th = a.fields.theta[s.cell0 + i];
@@ -139,9 +164,8 @@ struct EnergyPass {
 
 // Gershgorin rows of K = -df/du (SPEC 7).  Pass 0: T_k, the absolute column
 // sum of d theta_k / du; pass 1: the row bound
-//   sum_j [ 2 B cb/|xi| |n_a| (|n_x| + |n_y|) + |A| gd/|xi| |n_a| (T_k + T_j) ]
-// and the diagonal B sum cb/|xi| n_a^2 + A D (S_a^2 + sum (gd/|xi|)^2 n_a^2),
-// S_a = sum gd/|xi| n_a.
+//   sum_j [ 2 B k |n_a| (|n_x| + |n_y|) + |A| g |n_a| (T_k + T_j) ]
+// and the diagonal B sum k n_a^2 + A D (S_a^2 + sum g^2 n_a^2), S_a = sum g n_a.
 struct RowsPass {
   const KernelArgs& a;
   Constants c;
@@ -160,18 +184,17 @@ struct RowsPass {
     const double* Tk = T + s.cell0;
     const double absA = std::abs(c.A);
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
-                                                      std::uint64_t word, int first, int last) {
-      const double nx = st.nx[o], ny = st.ny[o], il = st.inv_length[o];
+                                                             auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      const double nx = st.nx[o], ny = st.ny[o];
       const double anx = std::abs(nx), any = std::abs(ny), an = anx + any;
       const double* Tj = Tk + lin;
       for (int i = first; i < last; ++i) {
-        const double cb = k.cb[i];
-        const bool on = Bits ? bit_set(word, i) : (Deep || cb != 0.0);
-        const double g = on ? k.gd[i] * il : 0.0, kb = on ? c.B * cb * il : 0.0;
+        const bool live = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
+        const double g = live ? k.gd[i] : 0.0, kb = live ? c.B * k.cb[i] : 0.0;
         if (pass == 0) {
           t0[i] += 2.0 * c.D * g * an;
         } else {
-          const double dil = absA * g * (Tk[i] + (on ? Tj[i] : 0.0));
+          const double dil = absA * g * (Tk[i] + (live ? Tj[i] : 0.0));
           bx[i] += 2.0 * kb * anx * an + dil * anx;
           by[i] += 2.0 * kb * any * an + dil * any;
           dx[i] += kb * nx * nx;
@@ -182,7 +205,7 @@ struct RowsPass {
           qy[i] += g * g * ny * ny;
         }
       }
-      return std::uint64_t{0};
+      return false;
     });
     for (int i = 0; i < s.length; ++i) {
       const std::ptrdiff_t cell = s.cell0 + i;
@@ -214,7 +237,7 @@ void StateBasedMaterial::precompute(const KernelArgs& a, Block block) const {
       const double len = l.length[q], il = 1.0 / len;
       const BondKinematics b =
           bond_kinematics(l.xi_x[q], l.xi_y[q], len, a.fields.ux[j] - a.fields.ux[k], a.fields.uy[j] - a.fields.uy[k]);
-      acc += on ? l.gd[q] * il * bond_lambda(b, len, il) * b.ext : 0.0;
+      acc += on ? l.gd[q] * (len * len + b.dot) * b.inv_y * il * b.ext : 0.0;
     });
     a.fields.theta[l.point[p]] = c.D * acc;
   }
@@ -234,8 +257,8 @@ void StateBasedMaterial::force(const KernelArgs& a, Block block) const {
         a.list_alive[q] = 0;
         on = false;
       }
-      const double t = (c.A * l.gd[q] * il * bond_lambda(b, len, il) * (a.fields.theta[k] + a.fields.theta[j]) +
-                        c.B * l.cb[q] * il * b.ext) *
+      const double t = (c.A * il * l.gd[q] * (len * len + b.dot) * b.inv_y * (a.fields.theta[k] + a.fields.theta[j]) +
+                        c.B * l.cb[q] * b.ext) *
                        b.inv_y;
       ax += on ? t * b.yx : 0.0;
       ay += on ? t * b.yy : 0.0;
@@ -254,7 +277,7 @@ void StateBasedMaterial::linear_precompute(const KernelArgs& a, Block block) con
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const double il = 1.0 / l.length[q];
       const double ext = (l.xi_x[q] * (a.fields.ux[j] - a.fields.ux[k]) + l.xi_y[q] * (a.fields.uy[j] - a.fields.uy[k])) * il;
-      acc += on ? l.gd[q] * il * ext : 0.0;
+      acc += on ? l.gd[q] * ext : 0.0;
     });
     a.fields.theta[l.point[p]] = c.D * acc;
   }
@@ -269,7 +292,7 @@ void StateBasedMaterial::linear_force(const KernelArgs& a, Block block) const {
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const double il = 1.0 / l.length[q], nx = l.xi_x[q] * il, ny = l.xi_y[q] * il;
       const double ext = nx * (a.fields.ux[j] - a.fields.ux[k]) + ny * (a.fields.uy[j] - a.fields.uy[k]);
-      const double t = c.A * l.gd[q] * il * (a.fields.theta[k] + a.fields.theta[j]) + c.B * l.cb[q] * il * ext;
+      const double t = c.A * l.gd[q] * (a.fields.theta[k] + a.fields.theta[j]) + c.B * l.cb[q] * ext;
       ax += on ? t * nx : 0.0;
       ay += on ? t * ny : 0.0;
     });
@@ -286,7 +309,7 @@ void StateBasedMaterial::energy_density(const KernelArgs& a, Block block, double
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const BondKinematics b = bond_kinematics(l.xi_x[q], l.xi_y[q], l.length[q], a.fields.ux[j] - a.fields.ux[k],
                                                a.fields.uy[j] - a.fields.uy[k]);
-      acc += on ? l.cb[q] / l.length[q] * b.ext * b.ext : 0.0;
+      acc += on ? l.cb[q] * b.ext * b.ext : 0.0;
     });
     const double th = a.fields.theta[l.point[p]];
     W[l.point[p]] = a_ * th * th + delta_ * acc;
@@ -305,7 +328,7 @@ void StateBasedMaterial::stiffness_rows(const KernelArgs& a, Block block, int pa
     list_loop(l, p, [&](std::ptrdiff_t, std::ptrdiff_t j, std::size_t q, bool on) {
       const double il = 1.0 / l.length[q], nx = l.xi_x[q] * il, ny = l.xi_y[q] * il;
       const double anx = std::abs(nx), any = std::abs(ny), an = anx + any;
-      const double g = on ? l.gd[q] * il : 0.0, kb = on ? c.B * l.cb[q] * il : 0.0;
+      const double g = on ? l.gd[q] : 0.0, kb = on ? c.B * l.cb[q] : 0.0;
       if (pass == 0) {
         t0 += 2.0 * c.D * g * an;
       } else {

@@ -361,9 +361,9 @@ ModelBuilder::BondCoefs ModelBuilder::bond_coefs(std::ptrdiff_t k, int o) const 
                           ? 1.0
                           : bond_correction(factors_.dilatation[0][k], factors_.dilatation[1][k],
                                             factors_.dilatation[0][j], factors_.dilatation[1][j], nx, ny);
-    c.gd = Gd * st.weight[o];
+    c.gd = Gd * st.weight[o] * st.inv_length[o];
   }
-  c.cb = m_->material->bond_constant(st.phi[oc], glo, ghi, G) * st.weight[o];
+  c.cb = m_->material->bond_constant(st.phi[oc], glo, ghi, G) * st.weight[o] * st.inv_length[o];
   if (!(c.cb > 0.0) || !std::isfinite(c.cb)) {
     throw InputError(scene_.section("material").where("type").str() + ": material '" +
                      scene_.section("material").string("type") + "' gives the bond constant " + format_sig(c.cb) +
@@ -444,6 +444,23 @@ void ModelBuilder::build_bonds() {
       B.coef.table_cb[t * n + o] = c.cb;
       if (dil) B.coef.table_gd[t * n + o] = c.gd;
       if (dmg) B.coef.table_ecrit[t * n + o] = c.ecrit;
+    }
+  }
+
+  // A short deep run between shallow points costs more in loop start-up
+  // than its table saves: such runs join the shallow points around them,
+  // so that rows cut into fewer, longer segments.
+  constexpr int kMinDeepRun = 48;
+  for (int j = 0; j < g.ny(); ++j) {
+    int i = 0;
+    while (i < g.nx()) {
+      const int t = table_of[g.index(i, j)];
+      int len = 1;
+      while (i + len < g.nx() && table_of[g.index(i + len, j)] == t && g.exists(g.index(i + len, j))) ++len;
+      if (t >= 0 && len < kMinDeepRun) {
+        for (int q = 0; q < len; ++q) table_of[g.index(i + q, j)] = -1;
+      }
+      i += len;
     }
   }
 

@@ -5,30 +5,96 @@
 //
 // Stencil path: offsets outside, points inside, structure-of-arrays fields:
 // the inner loop, written by each kernel in `body`, is a unit-stride stencil
-// the compiler vectorises.  body(o, lin, coefs, word, first, last) handles
-// points [first, last) of the segment for offset o and returns the bits of
-// bonds it broke (0 outside the damage pass).
+// the compiler vectorises.  body(o, lin, coefs, on, over, first, last)
+// handles points [first, last) of the segment for offset o (the whole
+// segment, in one call).  Its tag says whether some bonds are dead: then
+// `on` holds the alive flags (1 or 0, one byte per bond, unpacked from the
+// bits).  A damage pass returns true when bonds broke, after writing a 0/1
+// flag per bond into `over`; those bonds are then cleared in the bits.
+// Other passes return false.
 //
 // Neighbour-list path: explicit bond lists, for irregular point sets and as
 // a check of the stencil path.
+#include <algorithm>
+#include <array>
+#include <type_traits>
 #include <cstdint>
+#include <cstring>
 
 #include "pdsim/kernels/segment_access.hpp"
 
 namespace pdsim::kernels {
 
+// One byte per bit: entry b holds bit i of b in byte i.
+inline constexpr std::array<std::uint64_t, 256> kByteExpand = [] {
+  std::array<std::uint64_t, 256> t{};
+  for (unsigned b = 0; b < 256; ++b) {
+    for (unsigned i = 0; i < 8; ++i) t[b] |= static_cast<std::uint64_t>((b >> i) & 1u) << (8 * i);
+  }
+  return t;
+}();
+// Alive flags of a wholly alive segment.
+alignas(64) inline constexpr std::array<unsigned char, kMaxSegmentLength> kAllAlive = [] {
+  std::array<unsigned char, kMaxSegmentLength> a{};
+  a.fill(1);
+  return a;
+}();
+
+// The 64 alive flags of a word as bytes.
+inline void unpack_bits(std::uint64_t word, unsigned char* out) {
+  for (int b = 0; b < 8; ++b) {
+    const std::uint64_t bytes = kByteExpand[(word >> (8 * b)) & 0xffu];
+    std::memcpy(out + 8 * b, &bytes, 8);
+  }
+}
+
+// Bytes of 0 or 1 back to bits: (x * 0x0102040810204080) >> 56 gathers the
+// low bit of each of the eight bytes of x into one byte.
+inline std::uint64_t pack_bytes(const unsigned char* in) {
+  std::uint64_t bits = 0;
+  for (int b = 0; b < 8; ++b) {
+    std::uint64_t x;
+    std::memcpy(&x, in + 8 * b, 8);
+    bits |= ((x * 0x0102040810204080ull) >> 56) << (8 * b);
+  }
+  return bits;
+}
+
+// Tags telling a body whether it must read per-bond alive flags.
+using Unmasked = std::false_type;
+using Masked = std::true_type;
+
 template <bool Deep, bool Bits, class Body>
 inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body&& body) {
   const Stencil& st = b.stencil;
   const int n = st.size();
+  alignas(64) unsigned char unpacked[kMaxSegmentLength];
+  alignas(64) unsigned char over[kMaxSegmentLength];
+  const int last_count = s.length - 64 * (s.words - 1);
+  const std::uint64_t last_full = last_count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << last_count) - 1;
   for (int o = 0; o < n; ++o) {
     const OffsetCoefs<Deep> c = offset_coefs<Deep>(b, s, o);
-    std::uint64_t* bits = Bits ? segment_bits(alive, s, o) : nullptr;
-    for_each_word(s, [&](int w, int first, int last) {
-      const std::uint64_t word = Bits ? bits[w] : ~std::uint64_t{0};
-      const std::uint64_t broken = body(o, st.lin[o], c, word, first, last);
-      if (Bits && broken) bits[w] = word & ~broken;
-    });
+    if constexpr (!Bits) {
+      body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr), static_cast<unsigned char*>(nullptr),
+           0, s.length);
+    } else {
+      // One call over the whole segment; unmasked when every bond of this
+      // offset is alive (the common case), else with the unpacked flags.
+      std::uint64_t* bits = segment_bits(alive, s, o);
+      bool all = true;
+      for (int w = 0; w < s.words; ++w) all = all && bits[w] == (w + 1 == s.words ? last_full : ~std::uint64_t{0});
+      bool broke;
+      if (all) {
+        broke = body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr), over, 0, s.length);
+      } else {
+        for (int w = 0; w < s.words; ++w) unpack_bits(bits[w], unpacked + 64 * w);
+        broke = body(o, st.lin[o], c, Masked{}, static_cast<const unsigned char*>(unpacked), over, 0, s.length);
+      }
+      if (broke) {  // the body wrote a 0/1 flag per bond into over[0, length)
+        std::memset(over + s.length, 0, static_cast<std::size_t>(64 * s.words - s.length));
+        for (int w = 0; w < s.words; ++w) bits[w] &= ~pack_bytes(over + 64 * w);
+      }
+    }
   }
 }
 
@@ -45,7 +111,23 @@ inline void dispatch_segment(const BondSystem& b, const Segment& s, Fn&& fn) {
   }
 }
 
-inline bool bit_set(std::uint64_t word, int i) { return (word >> (i & 63)) & 1u; }
+// Whether bond i of the current call exists and is alive: from the unpacked
+// flags when masked; every bond when unmasked with bond state (all alive);
+// without bond state every bond of a deep segment exists and a shallow bond
+// exists when its stiffness is non-zero.
+template <bool Deep, bool Bits, class Tag>
+inline bool bond_on(Tag, const unsigned char* on, double cb, int i) {
+  (void)on;
+  (void)cb;
+  (void)i;
+  if constexpr (Bits && Tag::value) {
+    return on[i] != 0;
+  } else if constexpr (Bits || Deep) {
+    return true;
+  } else {
+    return cb != 0.0;
+  }
+}
 
 // Neighbour-list path: body(k, j, bond index, alive) per bond of point p.
 template <class Body>

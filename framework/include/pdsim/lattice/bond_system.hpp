@@ -10,10 +10,11 @@
 // carry per-bond coefficient arrays laid out [offset][point of the run], so
 // the kernels read them with unit stride.
 //
-// Coefficients of a bond (k, j) (SPEC 3, 5, 6):
-//   gd    = Gd_kj * w_kj              (dilatation weight, OSB only)
-//   cb    = b'_kj * w_kj or c'_kj * w (bond constant with surface correction)
-//   ecrit = s0_kj * |xi|              (critical extension; +inf: never breaks)
+// Coefficients of a bond (k, j) (SPEC 3, 5, 6), premultiplied by 1/|xi| so
+// that the kernels multiply them by the extension |y| - |xi| directly:
+//   gd    = Gd_kj w_kj / |xi|              (dilatation weight, OSB only)
+//   cb    = b'_kj w_kj / |xi|  (or c'_kj)  (bond stiffness with surface correction)
+//   ecrit = s0_kj |xi|                     (critical extension; +inf: never breaks)
 // A bond that does not exist (neighbour void, crossed by a pre-crack) has
 // cb = gd = 0 and, with bond state, a cleared alive bit.
 #include <cstddef>

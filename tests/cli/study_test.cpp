@@ -293,7 +293,7 @@ TEST(StudyCommand, InvalidStudiesExitWithInvalidInput) {
   EXPECT_EQ(k.exit_code, 2) << k.output;
   EXPECT_CONTAINS(k.output, "every case of the study is invalid");
   EXPECT_CONTAINS(k.output, "horizon_factr");
-  EXPECT_FALSE(fs::exists(dir / "out2" / "cases"));
+  EXPECT_FALSE(fs::exists(dir / "out2"));  // not even the directory
   // No study file.
   EXPECT_EQ(run_pdsim({"study"}).exit_code, 2);
   EXPECT_EQ(run_pdsim({"study", (dir / "nosuch.toml").string()}).exit_code, 2);

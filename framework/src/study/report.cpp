@@ -277,7 +277,12 @@ void write_report(const ReportInputs& in, StudyOutcome& outcome) {
   std::vector<std::pair<PlotRequest, std::string>> drawn;  // request, "" or why it is missing
   bool gnuplot_missing = false;
   for (auto& p : report_plots(study, t)) {
-    std::string why = write_plot(dir / "plots", p, in.gnuplot);
+    std::string why;
+    try {
+      why = write_plot(dir / "plots", p, in.gnuplot);
+    } catch (const OutputError& e) {
+      why = e.what();
+    }
     if (why == "gnuplot is not installed") gnuplot_missing = true;
     if (why.empty()) outcome.plots.push_back("plots/" + p.name + ".png");
     drawn.emplace_back(std::move(p), std::move(why));

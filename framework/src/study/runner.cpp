@@ -166,7 +166,6 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
   const auto t0 = std::chrono::steady_clock::now();
   StudyOutcome out;
   out.dir = options.out.empty() ? fs::path(study.directory) : fs::path(options.out);
-  ensure_directory(out.dir);
   const std::string prefix = "pdsim: study: ";
 
   // The base scene with the fixed settings must be valid.
@@ -175,6 +174,7 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
   std::map<std::string, std::string> base_values;
   try {
     const Scene base = load_case_scene(study, registry, fixed);
+    for (const auto& w : base.warnings()) log << "pdsim: warning: " << study.scene << ": " << w << "\n";
     for (const auto& k : study.keys) {
       if (const toml::node* n = find_dotted(base.resolved(), k)) base_values[k] = toml_literal(*n);
     }
@@ -209,6 +209,7 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
     throw InputError(msgs);
   }
 
+  ensure_directory(out.dir);
   write_file_atomic(out.dir / "study.toml", study.text);
   log << prefix << study.name << ": " << n << (n == 1 ? " case" : " cases") << " (" << study_mode_name(study.mode)
       << " " << study.scene << "); outputs in " << out.dir.string() << "\n";

@@ -92,8 +92,8 @@ void Model::linear_force(const double* ux, const double* uy, double* fx, double*
   const KernelArgs args = kernel_args(view, false);
   const Material& mat = *material;
   two_phase([&](Block b) { mat.linear_precompute(args, b); }, [&](Block b) { mat.linear_force(args, b); });
-  ++force_evaluations_;
-  force_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++linear_evaluations_;
+  linear_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Model::energy_density(std::vector<double>& W) {

@@ -20,6 +20,8 @@ std::string summary_json(const RunSummary& s) {
   j["force_seconds"] = s.force_seconds;
   j["force_evaluations"] = s.force_evaluations;
   j["bond_visits_per_second"] = s.bond_visits_per_second;
+  j["linear_evaluations"] = s.linear_evaluations;
+  j["linear_seconds"] = s.linear_seconds;
   if (s.iterations >= 0) {
     j["iterations"] = s.iterations;
     j["converged"] = s.converged;
@@ -27,6 +29,7 @@ std::string summary_json(const RunSummary& s) {
   }
   if (s.steps >= 0) {
     j["steps"] = s.steps;
+    if (s.steps_completed >= 0) j["steps_completed"] = s.steps_completed;
     j["dt"] = s.dt;
     j["dt_stable"] = s.dt_stable;
     j["dt_stable_gershgorin"] = s.dt_stable_gershgorin;

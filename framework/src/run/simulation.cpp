@@ -25,6 +25,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// An exception from inside a plugin during the run, with the step and the
+// plugins named (exit 1: "anything else").
+class PluginFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, const Registry& registry, RunOptions options)
@@ -52,6 +59,8 @@ void Simulation::setup() {
   output_ = std::make_unique<OutputWriter>(dir, stem, output);
   if (options_.write_outputs) {
     ensure_directory(dir);
+    // A resumed run clears what the killed one was writing when it died.
+    if (options_.resume) remove_stale_partials(dir);
     write_file_atomic(dir / "resolved.toml", scene_.resolved_text());
   }
   if (model_->damage) crack_ = std::make_unique<CrackTracker>(*model_, scene_.section("damage").real("cracked_threshold"));
@@ -67,31 +76,110 @@ void Simulation::setup() {
   summary_.has_crack = static_cast<bool>(model_->damage);
 }
 
+// The plugins this run uses, with their libraries, for a message about a
+// failure inside one of them.
+std::string Simulation::plugin_names() const {
+  struct Use {
+    const char* section;
+    const char* key;
+    PluginKind kind;
+  };
+  const Use uses[] = {{"solver", "type", PluginKind::Integrator},
+                      {"material", "type", PluginKind::Material},
+                      {"damage", "type", PluginKind::Damage},
+                      {"microstructure", "type", PluginKind::Microstructure},
+                      {"corrections", "surface", PluginKind::SurfaceCorrection},
+                      {"corrections", "volume", PluginKind::VolumeCorrection}};
+  std::string out;
+  for (const auto& u : uses) {
+    if (!scene_.has(u.section)) continue;
+    const std::string name = scene_.section(u.section).string(u.key);
+    const RegisteredPlugin* p = registry_.find(u.kind, name);
+    if (!out.empty()) out.append("; ");
+    out.append(kind_name(u.kind)).append(" '").append(name).append("'");
+    if (p) out.append(" from ").append(registry_.describe_library(*p));
+  }
+  return out;
+}
+
+// The integrator's run.  Input, numerical and output errors keep their
+// meaning (exit 2, 3, 1); any other exception came out of a plugin (the
+// integrator, or a material, damage law or correction it called, possibly
+// from inside a threaded kernel, whose exceptions Model carries out): it is
+// reported with the step and the plugins of the run.
+void Simulation::run_integrator() {
+  auto where = [&] {
+    std::string w = "the run failed ";
+    if (model_->dynamic()) {
+      // The step after the last one completed (step 0: the initial force).
+      const long failing = stepped_ ? current_step_ + 1 : (start_step_ > 0 ? start_step_ + 1 : 0);
+      w.append("at step ").append(std::to_string(failing));
+    } else {
+      w.append("during the static solution");
+    }
+    w.append(" inside a plugin (").append(plugin_names()).append("): ");
+    return w;
+  };
+  try {
+    integrator_->run(*this);
+  } catch (const InputError&) {
+    throw;
+  } catch (const NumericalError&) {
+    throw;
+  } catch (const OutputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PluginFailure(where() + e.what());
+  } catch (...) {
+    throw PluginFailure(where() + "an exception of unknown type");
+  }
+}
+
 int Simulation::run() {
   const auto t0 = std::chrono::steady_clock::now();
   setup();
   summary_.setup_seconds = seconds_since(t0);
-  try {
-    integrator_->run(*this);
-  } catch (const NumericalError& e) {
+  // A failed run still leaves a summary saying so (when it can be written).
+  auto record_failure = [&](const std::string& what) {
     summary_.status = "failed";
-    summary_.error = e.what();
+    summary_.error = what;
+    if (model_->dynamic()) summary_.steps_completed = current_step_;
     summary_.wall_seconds = seconds_since(t0);
+    if (progress_) progress_->finish();
     finish_summary();
-    if (options_.write_outputs) write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
+    if (!options_.write_outputs) return;
+    try {
+      write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
+    } catch (const OutputError&) {
+      // The original error matters more than the summary.
+    }
+  };
+  try {
+    run_integrator();
+    // Whatever the integrator did, the state it leaves is finite.
+    check_finite(model_->dynamic() ? current_step_ : std::max<long>(summary_.iterations, 0), summary_.time);
+  } catch (const NumericalError& e) {
+    record_failure(e.what());
+    throw;
+  } catch (const PluginFailure& e) {
+    record_failure(e.what());
     throw;
   }
   const int sig = interrupt_signal();
   summary_.status = sig ? "interrupted" : "completed";
   if (progress_) progress_->finish();
+  const long last_step = model_->dynamic() ? current_step_ : 0;
+  if (model_->dynamic()) summary_.steps_completed = current_step_;
   if (options_.write_outputs) {
-    const long last_step = summary_.steps >= 0 ? summary_.steps : 0;
+    // An interrupted run leaves a checkpoint of the step it finished.  It is
+    // written before the final frame, so it lists only the regular frames:
+    // the resumed run then writes the same .pvd as an uninterrupted one.
+    if (sig && model_->dynamic() && last_step > start_step_) write_checkpoint(last_step, summary_.time);
     output_->write_frame(*model_, last_step, summary_.time);
     output_->write_probes(*model_);
     if (model_->dynamic()) {
       output_->write_energy(*model_, energy_rows_);
       if (crack_) output_->write_crack(crack_->rows());
-      if (sig && checkpoint_every_ >= 0) write_checkpoint(last_step, summary_.time);
       output_->write_damage_picture(*model_, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
     }
   }
@@ -105,10 +193,17 @@ int Simulation::run() {
 
 void Simulation::finish_summary() {
   Model& m = *model_;
-  summary_.force_evaluations = m.force_evaluations();
-  summary_.force_seconds = m.force_seconds();
+  // Bond visits per second of the nonlinear force (dynamics, ADR); a run
+  // with linear evaluations only (cg_static) reports those.
+  const bool nonlinear = m.force_evaluations() > 0 && m.force_seconds() > 0;
+  summary_.force_evaluations = nonlinear ? m.force_evaluations() : m.linear_evaluations();
+  summary_.force_seconds = nonlinear ? m.force_seconds() : m.linear_seconds();
   summary_.bond_visits_per_second =
-      m.force_seconds() > 0 ? static_cast<double>(m.bonds.bond_count) * m.force_evaluations() / m.force_seconds() : 0.0;
+      summary_.force_seconds > 0
+          ? static_cast<double>(m.bonds.bond_count) * summary_.force_evaluations / summary_.force_seconds
+          : 0.0;
+  summary_.linear_evaluations = m.linear_evaluations();
+  summary_.linear_seconds = m.linear_seconds();
   if (m.bonds.has_bond_state) {
     const auto phi = m.damage_index();
     double mx = 0.0;
@@ -189,7 +284,7 @@ void Simulation::check_finite(long step, double t) const {
       if (std::isfinite(v[c])) continue;
       const Vec2 x = m.grid.position(c);
       std::string msg = "numerical failure at step " + std::to_string(step) + " (t = " + format_sig(t, 6) +
-                        " s): " + ch.name + " is " + format_sig(v[c]) + " at point " + std::to_string(p) + " (x = " +
+                        " s): " + ch.name + " is " + (std::isnan(v[c]) ? "NaN" : v[c] > 0 ? "+Inf" : "-Inf") + " at point " + std::to_string(p) + " (x = " +
                         format_sig(x.x, 6) + ", y = " + format_sig(x.y, 6) + ")";
       if (summary_.dt > 0 && summary_.dt_stable > 0 && summary_.dt > summary_.dt_stable) {
         msg += "; dt = " + format_sig(summary_.dt) + " s exceeds the stable step " + format_sig(summary_.dt_stable) +
@@ -215,6 +310,7 @@ void Simulation::begin_dynamics(long steps, double dt, const StableStep& stable)
   if (options_.resume && !load_checkpoint()) {
     std::cerr << "pdsim: no complete checkpoint in " << output_->dir().string() << "; starting from step 0\n";
   }
+  current_step_ = start_step_;
   progress_ = std::make_unique<Progress>("steps", steps, !options_.quiet);
 }
 
@@ -242,6 +338,8 @@ bool Simulation::end_of_step(long step, double t) {
   Model& m = *model_;
   summary_.time = t;
   check_finite(step, t);
+  current_step_ = step;
+  stepped_ = true;
   // External work, trapezoidal in time.
   for (auto& b : m.boundaries) {
     const double p = boundary_power(b);
@@ -297,7 +395,10 @@ void Simulation::end_statics(long iterations, bool converged, double residual) {
   summary_.iterations = iterations;
   summary_.converged = converged;
   summary_.residual = residual;
-  if (!converged) {
+  if (!converged && interrupted()) {
+    model_->warnings.push_back("the static solver was interrupted after " + std::to_string(iterations) +
+                               " iterations (relative residual " + format_sig(residual, 3) + ")");
+  } else if (!converged) {
     model_->warnings.push_back("the static solver stopped after " + std::to_string(iterations) +
                                " iterations without reaching the tolerance (relative residual " +
                                format_sig(residual, 3) + "); raise solver.max_iterations");

@@ -44,7 +44,7 @@ StableStep Simulation::stable_step() {
     qx[c] *= inv;
     qy[c] *= inv;
   }
-  constexpr int kSteps = 60;
+  constexpr int kSteps = 40;  // the largest Ritz value settles within ~1 % by then
   std::vector<double> alpha, beta;
   double b_prev = 0.0;
   for (int k = 0; k < kSteps; ++k) {

@@ -77,8 +77,13 @@ class Model {
   std::size_t point_bytes() const;
   int grain_of(std::ptrdiff_t c) const { return grain.empty() ? 0 : grain[c]; }
   const std::vector<Block>& blocks() const { return blocks_; }
+  // Nonlinear force evaluations (internal_force) and the time in them; the
+  // linear operator (CG, the stable step) is counted apart, so that bond
+  // visits per second compare like with like.
   std::size_t force_evaluations() const { return force_evaluations_; }
   double force_seconds() const { return force_seconds_; }
+  std::size_t linear_evaluations() const { return linear_evaluations_; }
+  double linear_seconds() const { return linear_seconds_; }
 
  private:
   friend class ModelBuilder;
@@ -89,6 +94,8 @@ class Model {
   std::vector<Block> blocks_;
   std::size_t force_evaluations_ = 0;
   double force_seconds_ = 0.0;
+  std::size_t linear_evaluations_ = 0;
+  double linear_seconds_ = 0.0;
 };
 
 }  // namespace pdsim

@@ -29,7 +29,9 @@ struct RunSummary {
   double wall_seconds = 0.0;
   double setup_seconds = 0.0;
   double force_seconds = 0.0;
-  std::size_t force_evaluations = 0;
+  std::size_t force_evaluations = 0;   // of the force behind bond_visits_per_second
+  std::size_t linear_evaluations = 0;  // of the linearised operator (CG, stable step)
+  double linear_seconds = 0.0;
   double bond_visits_per_second = 0.0;
   // statics
   long iterations = -1;
@@ -37,6 +39,7 @@ struct RunSummary {
   double residual = -1.0;
   // dynamics
   long steps = -1;
+  long steps_completed = -1;  // < steps when the run was interrupted or failed
   double dt = -1.0;
   double dt_stable = -1.0;
   double dt_stable_gershgorin = -1.0;

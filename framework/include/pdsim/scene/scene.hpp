@@ -16,6 +16,14 @@ class Registry;
 
 class Scene {
  public:
+  Scene() = default;
+  // The context holds a view into this scene's own tables, so a copy would
+  // point into the original; moves re-point it.
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  Scene(Scene&& other) noexcept;
+  Scene& operator=(Scene&& other) noexcept;
+
   const std::string& file() const { return file_; }
   Params root() const { return Params(&resolved_, &parsed_, "", file_); }
   Params section(const std::string& name) const { return root().table(name); }

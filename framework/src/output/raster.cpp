@@ -16,6 +16,7 @@
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
 #include "pdsim/util/format.hpp"
+#include "vtk_quiet.hpp"
 
 namespace pdsim {
 
@@ -120,12 +121,13 @@ void RgbImage::save_png(const std::filesystem::path& path) const {
   img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   std::copy(px_.begin(), px_.end(), static_cast<unsigned char*>(img->GetScalarPointer()));
   write_atomic_with(path, [&](const std::filesystem::path& tmp) {
+    const QuietVtk quiet;
     vtkNew<vtkPNGWriter> writer;
     writer->SetInputData(img);
     writer->SetFileName(tmp.c_str());
     writer->Write();
     if (writer->GetErrorCode() != 0 || !std::filesystem::exists(tmp)) {
-      throw OutputError("VTK could not write " + path.string());
+      throw OutputError("VTK could not write " + path.string() + ": " + vtk_write_error(writer->GetErrorCode()));
     }
   });
 }

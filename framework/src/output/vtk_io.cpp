@@ -15,6 +15,7 @@
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
 #include "pdsim/util/format.hpp"
+#include "vtk_quiet.hpp"
 
 namespace pdsim {
 
@@ -51,13 +52,16 @@ void write_vtu(const std::filesystem::path& path, const PointCloud& cloud) {
     }
   }
   write_atomic_with(path, [&](const std::filesystem::path& tmp) {
+    const QuietVtk quiet;
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetFileName(tmp.c_str());
     writer->SetInputData(grid);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToNone();
-    if (writer->Write() != 1) throw OutputError("VTK could not write " + path.string() + " (disk full or not writable?)");
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+      throw OutputError("VTK could not write " + path.string() + ": " + vtk_write_error(writer->GetErrorCode()));
+    }
   });
 }
 
@@ -92,7 +96,13 @@ PointCloud read_vtu(const std::filesystem::path& path) {
 }
 
 void PvdSeries::add(double time, const std::string& relative_file) {
-  entries_.push_back({time, relative_file});
+  // A frame written again (the final frame of an interrupted run, at a step
+  // that already had one) replaces its entry instead of listing it twice.
+  if (!entries_.empty() && entries_.back().second == relative_file) {
+    entries_.back().first = time;
+  } else {
+    entries_.push_back({time, relative_file});
+  }
   write();
 }
 

@@ -1,7 +1,11 @@
 #include "pdsim/plugin/registry.hpp"
 
+#include <elf.h>
+
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <set>
 
 #include <boost/dll/shared_library.hpp>
@@ -29,6 +33,40 @@ constexpr KindName kKindNames[] = {
     {PluginKind::Microstructure, "microstructure"},
     {PluginKind::Reference, "reference"},
 };
+
+// Why `path` cannot be a loadable shared library, or "" when its ELF headers
+// are whole.  dlopen maps the segments the program headers describe, so a
+// truncated library (an interrupted copy or build) would be mapped past its
+// end and crash the program with SIGBUS on first touch instead of failing.
+std::string elf_problem(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot open the file";
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  Elf64_Ehdr eh{};
+  if (size < sizeof(eh) || !in.read(reinterpret_cast<char*>(&eh), sizeof(eh)) ||
+      std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) {
+    return "not an ELF shared library";
+  }
+  if (eh.e_ident[EI_CLASS] != ELFCLASS64) return "not a 64-bit ELF library";
+  if (eh.e_phentsize != sizeof(Elf64_Phdr) || eh.e_phoff > size ||
+      std::uint64_t{eh.e_phnum} * sizeof(Elf64_Phdr) > size - eh.e_phoff) {
+    return "truncated or corrupt (program headers past the end of the file)";
+  }
+  if (eh.e_shoff > size || std::uint64_t{eh.e_shnum} * eh.e_shentsize > size - eh.e_shoff) {
+    return "truncated or corrupt (section headers past the end of the file)";
+  }
+  in.seekg(static_cast<std::streamoff>(eh.e_phoff));
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof(ph))) return "truncated or corrupt (unreadable program header)";
+    if (ph.p_type == PT_LOAD && (ph.p_offset > size || ph.p_filesz > size - ph.p_offset)) {
+      return "truncated or corrupt (a segment ends past the end of the file, " + std::to_string(size) + " bytes)";
+    }
+  }
+  return "";
+}
 
 // Collects what one library registers, so a library that throws half-way
 // leaves nothing behind in the registry.
@@ -94,6 +132,9 @@ void Registry::load_library(const std::filesystem::path& path) {
   const auto& key = ec ? path : canonical;
   if (std::find(loaded_.begin(), loaded_.end(), key) != loaded_.end()) return;  // same file twice
 
+  if (const std::string why = elf_problem(key); !why.empty()) {
+    throw PluginError("plugin library " + path.string() + " could not be loaded: " + why);
+  }
   auto library = std::make_shared<boost::dll::shared_library>();
   try {
     library->load(boost::dll::fs::path(key.string()), boost::dll::load_mode::rtld_now);

@@ -11,7 +11,9 @@
 #include <istream>
 #include <ostream>
 
+#include "pdsim/core/errors.hpp"
 #include "pdsim/run/simulation.hpp"
+#include "pdsim/util/format.hpp"
 
 namespace pdsim {
 namespace {
@@ -55,7 +57,18 @@ class Adr final : public Integrator {
     };
     // Without an applied load the residual is measured against the
     // reactions of the first evaluation (prescribed displacements).
+    // A non-finite residual means a non-finite field (check_finite names the
+    // point and field), or sums of squares that overflow: never iterate on.
+    auto check_residual = [&](long iteration, double value) {
+      if (std::isfinite(value)) return;
+      sim.check_finite(iteration, 0.0);
+      throw NumericalError("numerical failure at iteration " + std::to_string(iteration) +
+                           " of the static solver: the residual force norm is " + format_sig(value) +
+                           " (the loads or stiffnesses overflow double precision)");
+    };
     double r2 = residual_forces(Fx, Fy);
+    check_residual(0, load2);
+    check_residual(0, r2);
     const double scale = load2 > 0.0 ? std::sqrt(load2) : std::max(std::sqrt(r2), 1e-300);
     double residual = std::sqrt(r2) / scale;
     long it = 0;
@@ -92,7 +105,7 @@ class Adr final : public Integrator {
       r2 = residual_forces(Fx, Fy);
       residual = std::sqrt(r2) / scale;
       ++it;
-      if (!std::isfinite(residual)) sim.check_finite(it, 0.0);
+      check_residual(it, residual);
       converged = residual < tol;
       if (!sim.iteration(it, residual, tol)) break;
     }

@@ -75,6 +75,13 @@ class CgOperator : public Eigen::EigenBase<CgOperator> {
 
   template <typename Dest, typename Src>
   void apply_add(Dest& dst, const Src& x, double alpha) const {
+    // A non-finite search direction never recovers (CG would run on to
+    // max_iterations): stop with the point and field (check_finite).
+    if (!x.allFinite()) {
+      Fields& f = m_.fields;
+      for (Eigen::Index i = 0; i < dofs_.size(); ++i) (dofs_.component[i] ? f.uy : f.ux)[dofs_.cell[i]] = x(i);
+      sim_.check_finite(applications_, 0.0);
+    }
     for (Eigen::Index i = 0; i < dofs_.size(); ++i) (dofs_.component[i] ? uy_ : ux_)[dofs_.cell[i]] = x(i);
     m_.linear_force(ux_.data(), uy_.data(), fx_.data(), fy_.data());
     for (Eigen::Index i = 0; i < dofs_.size(); ++i) {

@@ -16,6 +16,10 @@ void write_file_atomic(const std::filesystem::path& final_path, const std::strin
 // renames it.  The temporary file is removed on failure.  Throws OutputError.
 void write_atomic_with(const std::filesystem::path& final_path,
                        const std::function<void(const std::filesystem::path& tmp)>& writer);
+// Removes the temporary files (".<pid>.partial") that processes no longer
+// running left in `dir` and its subdirectories (a killed run); returns how
+// many.  Those of live processes stay.
+std::size_t remove_stale_partials(const std::filesystem::path& dir);
 // Creates the directory (and parents) or throws OutputError with the reason.
 void ensure_directory(const std::filesystem::path& dir);
 

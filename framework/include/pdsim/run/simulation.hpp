@@ -66,6 +66,8 @@ class Simulation {
 
   // First step of this run (> 0 after --resume).
   long start_step() const { return start_step_; }
+  // The last step end_of_step() saw (dynamics; start_step() before the first).
+  long current_step() const { return current_step_; }
   double start_time() const { return start_time_; }
   bool interrupted() const;
 
@@ -80,6 +82,8 @@ class Simulation {
   void write_checkpoint(long step, double t);
   bool load_checkpoint();
   void finish_summary();
+  void run_integrator();
+  std::string plugin_names() const;
 
   const Scene& scene_;
   const Registry& registry_;
@@ -97,6 +101,8 @@ class Simulation {
   double dt_ = 0.0;
   long frame_every_ = 0, energy_every_ = 0, checkpoint_every_ = 0;
   long start_step_ = 0;
+  long current_step_ = 0;
+  bool stepped_ = false;  // end_of_step() has run
   double start_time_ = 0.0;
   double prev_power_time_ = 0.0;
   bool power_started_ = false;

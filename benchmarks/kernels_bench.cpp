@@ -104,10 +104,20 @@ void ForceArgs(benchmark::internal::Benchmark* b) {
 
 // The s43 benchmark configuration of the performance issue: the paper's
 // polycrystal scene at 250 x 250 points, m = 6, osb_cubic with damage.
+// Variant 0 is the configuration itself; 1 and 2 take out the grains or the
+// pre-cracks, to see what each costs.
 void BM_S43(benchmark::State& state) {
   static const std::string scene_path = std::string(PDSIM_SOURCE_DIR) + "/share/scenes/paper/s43_fe_poly_dynamic.toml";
+  std::vector<std::string> overrides{"lattice.spacing=2e-5"};
+  if (state.range(0) == 1) overrides.push_back("microstructure.grains=1");
+  if (state.range(0) == 2) {
+    overrides.push_back("crack.top.from=[0.0, 3.0e-3]");  // outside the body: cuts no bond
+    overrides.push_back("crack.top.to=[0.0, 2.9e-3]");
+    overrides.push_back("crack.bottom.from=[0.0, -3.0e-3]");
+    overrides.push_back("crack.bottom.to=[0.0, -2.9e-3]");
+  }
   Fixture f;
-  f.scene = std::make_unique<Scene>(load_scene(scene_path, {"lattice.spacing=2e-5"}, registry()));
+  f.scene = std::make_unique<Scene>(load_scene(scene_path, overrides, registry()));
   f.model = Model::build(*f.scene, registry(), ModelNeeds{true});
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1e-9, 1e-9);
@@ -126,7 +136,7 @@ void BM_S43(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Force)->Apply(ForceArgs);
-BENCHMARK(BM_S43)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_S43)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LinearForce)->Args({1, 250, 60, 0})->Args({2, 250, 60, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -36,9 +36,13 @@ inline void apply_strain(Model& m, const Strain& e, Vec2 centre) {
 inline std::vector<std::ptrdiff_t> interior_points(const Model& m, int reach) {
   std::vector<std::ptrdiff_t> out;
   for (auto c : m.points) {
+    const int i = m.grid.i_of(c), j = m.grid.j_of(c);
     bool ok = true;
+    // `reach` may exceed the ghost pad, so test the cell range before the kind.
     for (int dj = -reach; dj <= reach && ok; ++dj) {
-      for (int di = -reach; di <= reach && ok; ++di) ok = m.grid.exists(c + di + dj * m.grid.stride());
+      for (int di = -reach; di <= reach && ok; ++di) {
+        ok = m.grid.inside(i + di, j + dj) && m.grid.exists(m.grid.index(i + di, j + dj));
+      }
     }
     if (ok) out.push_back(c);
   }

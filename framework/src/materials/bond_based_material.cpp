@@ -31,6 +31,8 @@ struct ForcePass {
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c,
                                                               auto tag, const unsigned char* on, unsigned char* over, int first,
                                                               int last) -> bool {
+      double* __restrict ax_ = ax;
+      double* __restrict ay_ = ay;
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o];
       const double* __restrict uxj = uxk + lin;
       const double* __restrict uyj = uyk + lin;
@@ -45,8 +47,8 @@ struct ForcePass {
           const bool brk = b.ext > c.ecrit[i];
           any |= static_cast<int>(alive & brk);
           const double t = (alive & !brk) ? c.cb[i] * b.ext * b.inv_y : 0.0;
-          ax[i] += t * b.yx;
-          ay[i] += t * b.yy;
+          ax_[i] += t * b.yx;
+          ay_[i] += t * b.yy;
         }
         if (any) {
           for (int i = first; i < last; ++i) {
@@ -60,8 +62,8 @@ struct ForcePass {
         for (int i = first; i < last; ++i) {
           const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
           const double t = bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? c.cb[i] * b.ext * b.inv_y : 0.0;
-          ax[i] += t * b.yx;
-          ay[i] += t * b.yy;
+          ax_[i] += t * b.yx;
+          ay_[i] += t * b.yy;
         }
       }
       return false;
@@ -82,6 +84,8 @@ struct LinearPass {
     const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c,
                                                              auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      double* __restrict ax_ = ax;
+      double* __restrict ay_ = ay;
       const double nx = st.nx[o], ny = st.ny[o];
       const double* __restrict uxj = uxk + lin;
       const double* __restrict uyj = uyk + lin;
@@ -90,8 +94,8 @@ struct LinearPass {
         // Linearised: s = n.eta / |xi|, e = n.
         const double t =
             bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? c.cb[i] * (nx * (uxj[i] - uxk[i]) + ny * (uyj[i] - uyk[i])) : 0.0;
-        ax[i] += t * nx;
-        ay[i] += t * ny;
+        ax_[i] += t * nx;
+        ay_[i] += t * ny;
       }
       return false;
     });
@@ -111,13 +115,14 @@ struct EnergyPass {
     const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c,
                                                              auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      double* __restrict acc_ = acc;
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o];
       const double* __restrict uxj = uxk + lin;
       const double* __restrict uyj = uyk + lin;
 #pragma omp simd
       for (int i = first; i < last; ++i) {
         const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-        acc[i] += bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? 0.25 * c.cb[i] * b.ext * b.ext : 0.0;
+        acc_[i] += bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? 0.25 * c.cb[i] * b.ext * b.ext : 0.0;
       }
       return false;
     });
@@ -139,14 +144,18 @@ struct RowsPass {
     const Stencil& st = a.bonds.stencil;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t, const OffsetCoefs<Deep>& c,
                                                              auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      double* __restrict bx_ = bx;
+      double* __restrict by_ = by;
+      double* __restrict dx_ = dx;
+      double* __restrict dy_ = dy;
       const double nx = st.nx[o], ny = st.ny[o];
       const double an = std::abs(nx) + std::abs(ny);
       for (int i = first; i < last; ++i) {
         const double k = bond_on<Deep, Bits>(tag, on, c.cb[i], i) ? c.cb[i] : 0.0;
-        bx[i] += 2.0 * k * std::abs(nx) * an;
-        by[i] += 2.0 * k * std::abs(ny) * an;
-        dx[i] += k * nx * nx;
-        dy[i] += k * ny * ny;
+        bx_[i] += 2.0 * k * std::abs(nx) * an;
+        by_[i] += 2.0 * k * std::abs(ny) * an;
+        dx_[i] += k * nx * nx;
+        dy_[i] += k * ny * ny;
       }
       return false;
     });

@@ -36,6 +36,7 @@ struct DilatationPass {
     const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
                                                              auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      double* __restrict acc_ = acc;
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
       const double nx = st.nx[o], ny = st.ny[o], len2 = len * len;
       const double* __restrict uxj = uxk + lin;
@@ -50,7 +51,7 @@ struct DilatationPass {
           const BondKinematics b = bond_kinematics(xx, xy, len, ex, ey);
           v = k.gd[i] * (len2 + b.dot) * b.inv_y * il * b.ext;  // g Lambda ext
         }
-        acc[i] += bond_on<Deep, Bits>(tag, on, k.cb[i], i) ? v : 0.0;
+        acc_[i] += bond_on<Deep, Bits>(tag, on, k.cb[i], i) ? v : 0.0;
       }
       return false;
     });
@@ -74,6 +75,8 @@ struct ForcePass {
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
                                                               auto tag, const unsigned char* on, unsigned char* over, int first,
                                                               int last) -> bool {
+      double* __restrict ax_ = ax;
+      double* __restrict ay_ = ay;
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o], il = st.inv_length[o];
       const double nx = st.nx[o], ny = st.ny[o], len2 = len * len;
       const double Ail = c.A * il, A = c.A, B = c.B;
@@ -86,8 +89,8 @@ struct ForcePass {
           const double ex = uxj[i] - uxk[i], ey = uyj[i] - uyk[i];
           const double t = A * k.gd[i] * (thk[i] + thj[i]) + B * k.cb[i] * (nx * ex + ny * ey);
           const bool live = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
-          ax[i] += live ? t * nx : 0.0;
-          ay[i] += live ? t * ny : 0.0;
+          ax_[i] += live ? t * nx : 0.0;
+          ay_[i] += live ? t * ny : 0.0;
         }
       } else if (damage) {
         // The damage test costs one compare and an OR: breaking is rare, and
@@ -103,8 +106,8 @@ struct ForcePass {
           const double t =
               (Ail * k.gd[i] * (len2 + b.dot) * b.inv_y * (thk[i] + thj[i]) + B * k.cb[i] * b.ext) * b.inv_y;
           const bool live = alive & !brk;
-          ax[i] += live ? t * b.yx : 0.0;
-          ay[i] += live ? t * b.yy : 0.0;
+          ax_[i] += live ? t * b.yx : 0.0;
+          ay_[i] += live ? t * b.yy : 0.0;
         }
         if (any) {
           for (int i = first; i < last; ++i) {
@@ -120,8 +123,8 @@ struct ForcePass {
           const double t =
               (Ail * k.gd[i] * (len2 + b.dot) * b.inv_y * (thk[i] + thj[i]) + B * k.cb[i] * b.ext) * b.inv_y;
           const bool live = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
-          ax[i] += live ? t * b.yx : 0.0;
-          ay[i] += live ? t * b.yy : 0.0;
+          ax_[i] += live ? t * b.yx : 0.0;
+          ay_[i] += live ? t * b.yy : 0.0;
         }
       }
       (void)nx;
@@ -145,13 +148,14 @@ struct EnergyPass {
     const double* __restrict uyk = a.fields.uy + s.cell0;
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
                                                              auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      double* __restrict acc_ = acc;
       const double xx = st.xi_x[o], xy = st.xi_y[o], len = st.length[o];
       const double* __restrict uxj = uxk + lin;
       const double* __restrict uyj = uyk + lin;
 #pragma omp simd
       for (int i = first; i < last; ++i) {
         const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-        acc[i] += bond_on<Deep, Bits>(tag, on, k.cb[i], i) ? k.cb[i] * b.ext * b.ext : 0.0;
+        acc_[i] += bond_on<Deep, Bits>(tag, on, k.cb[i], i) ? k.cb[i] * b.ext * b.ext : 0.0;
       }
       return false;
     });
@@ -185,6 +189,15 @@ struct RowsPass {
     const double absA = std::abs(c.A);
     segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& k,
                                                              auto tag, const unsigned char* on, unsigned char*, int first, int last) -> bool {
+      double* __restrict t0_ = t0;
+      double* __restrict bx_ = bx;
+      double* __restrict by_ = by;
+      double* __restrict dx_ = dx;
+      double* __restrict dy_ = dy;
+      double* __restrict sx_ = sx;
+      double* __restrict sy_ = sy;
+      double* __restrict qx_ = qx;
+      double* __restrict qy_ = qy;
       const double nx = st.nx[o], ny = st.ny[o];
       const double anx = std::abs(nx), any = std::abs(ny), an = anx + any;
       const double* Tj = Tk + lin;
@@ -192,17 +205,17 @@ struct RowsPass {
         const bool live = bond_on<Deep, Bits>(tag, on, k.cb[i], i);
         const double g = live ? k.gd[i] : 0.0, kb = live ? c.B * k.cb[i] : 0.0;
         if (pass == 0) {
-          t0[i] += 2.0 * c.D * g * an;
+          t0_[i] += 2.0 * c.D * g * an;
         } else {
           const double dil = absA * g * (Tk[i] + (live ? Tj[i] : 0.0));
-          bx[i] += 2.0 * kb * anx * an + dil * anx;
-          by[i] += 2.0 * kb * any * an + dil * any;
-          dx[i] += kb * nx * nx;
-          dy[i] += kb * ny * ny;
-          sx[i] += g * nx;
-          sy[i] += g * ny;
-          qx[i] += g * g * nx * nx;
-          qy[i] += g * g * ny * ny;
+          bx_[i] += 2.0 * kb * anx * an + dil * anx;
+          by_[i] += 2.0 * kb * any * an + dil * any;
+          dx_[i] += kb * nx * nx;
+          dy_[i] += kb * ny * ny;
+          sx_[i] += g * nx;
+          sy_[i] += g * ny;
+          qx_[i] += g * g * nx * nx;
+          qy_[i] += g * g * ny * ny;
         }
       }
       return false;

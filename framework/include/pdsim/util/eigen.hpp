@@ -1,10 +1,12 @@
 #pragma once
 // Eigen, included once through here.  GCC 12 reports false
-// "-Wmaybe-uninitialized" warnings inside its own AVX-512 intrinsic headers
-// when Eigen's vectorised kernels are inlined (GCC bug 105593); the
-// diagnostic is switched off for those headers only.
+// "-Wmaybe-uninitialized" (and, in sanitizer builds, "-Wuninitialized")
+// warnings inside its own AVX-512 intrinsic headers when Eigen's vectorised
+// kernels are inlined (GCC bug 105593); the diagnostics are switched off for
+// those headers only.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 #include <Eigen/Core>
 #include <Eigen/Dense>

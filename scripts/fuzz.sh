@@ -16,7 +16,9 @@ seconds="${1:-60}"
 build="${PDSIM_FUZZ_BUILD:-build-fuzz}"
 jobs="$(nproc)"
 
-CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPDSIM_FUZZ=ON -DPDSIM_SANITIZE=ON \
+# -O1 -g1: fast to build (CI builds it from scratch), line tables for the
+# sanitizers' reports, assertions kept.
+CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ="-O1 -g1" -DPDSIM_FUZZ=ON -DPDSIM_SANITIZE=ON \
   -DPDSIM_BUILD_TESTS=OFF -DPDSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$jobs" --target pdsim_scene_fuzzer
 

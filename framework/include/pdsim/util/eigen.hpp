@@ -5,7 +5,9 @@
 // kernels are inlined (GCC bug 105593); the diagnostics are switched off for
 // those headers only.
 #pragma GCC diagnostic push
+#if defined(__GNUC__) && !defined(__clang__)  // clang has neither the bug nor the warning group
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 #include <Eigen/Core>

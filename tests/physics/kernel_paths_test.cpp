@@ -1,0 +1,165 @@
+// The fast-kernel promises (issue "Fast kernels"): the result does not depend
+// on the thread count, the neighbour-list path computes the stencil path's
+// forces, and a scene allocates only the state it needs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "pdsim/run/simulation.hpp"
+#include "support/test_support.hpp"
+
+namespace pdsim::test {
+namespace {
+
+// A small s43-like plate: a 12-grain alpha-Fe polycrystal with an edge
+// pre-crack, pulled hard enough that bonds break within the run, so the
+// damage path (the fused test, the rare recording loop, the alive bits)
+// and the grain-boundary segments are all exercised.
+std::string cracked_polycrystal(const std::string& material, const std::string& kernel = "stencil") {
+  return "[scene]\nthickness = 1.0e-4\n"
+         "[lattice]\nspacing = 5.0e-5\nhorizon_factor = 3.0\nkernel = \"" + kernel + "\"\n"
+         "[body]\nshape = \"rectangle\"\nmin = [-1.25e-3, -1.25e-3]\nmax = [1.25e-3, 1.25e-3]\n"
+         "[[crack]]\nfrom = [0.0, 1.25e-3]\nto = [0.0, 0.75e-3]\n"
+         "[material]\ntype = \"" + material + "\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\n"
+         "density = 7870.0\nfracture_toughness = 58.4e6\n"
+         "[microstructure]\ntype = \"voronoi_sobol\"\ngrains = 12\nseed = 3\n"
+         "orientation_range_deg = [-45.0, 45.0]\ngrain_boundary_coefficient = 0.5\n"
+         "[damage]\ntype = \"critical_stretch\"\n"
+         "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-60.0, 0.0]\n"
+         "components = [\"x\"]\n"
+         "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\nvelocity = [60.0, 0.0]\n"
+         "components = [\"x\"]\n"
+         "[solver]\ntype = \"velocity_verlet\"\ndt = 5.0e-9\nsteps = 120\n"
+         "[output]\nframes = false\npicture = false\n";
+}
+
+struct Finished {
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Simulation> sim;
+};
+
+Finished run_with_threads(const std::string& text, int threads) {
+  Finished f;
+  f.scene = std::make_unique<Scene>(scene_from_text(text));
+  RunOptions o;
+  o.quiet = true;
+  o.write_outputs = false;
+  o.threads = threads;
+  f.sim = std::make_unique<Simulation>(*f.scene, plugins(), o);
+  EXPECT_EQ(f.sim->run(), 0);
+  return f;
+}
+
+bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+// Every point sums its own bonds in a fixed order, whatever thread owns it,
+// so 1, 2 and 3 threads give the same bits (the thread count only changes
+// which thread runs a block, never the order of additions).
+TEST(KernelPaths, ThreadCountsGiveBitwiseIdenticalRuns) {
+  for (const std::string material : {"osb_cubic", "bb_cubic"}) {
+    SCOPED_TRACE(material);
+    const std::string text = cracked_polycrystal(material);
+    const Finished one = run_with_threads(text, 1);
+    std::size_t broken = 0, inter = 0;
+    one.sim->model().broken_bond_counts(broken, inter);
+    ASSERT_GT(broken, 100u) << "the run must break bonds to exercise the damage path";
+    for (int threads : {2, 3}) {
+      SCOPED_TRACE(threads);
+      const Finished other = run_with_threads(text, threads);
+      const Fields& a = one.sim->model().fields;
+      const Fields& b = other.sim->model().fields;
+      EXPECT_TRUE(bitwise_equal(a.ux, b.ux));
+      EXPECT_TRUE(bitwise_equal(a.uy, b.uy));
+      EXPECT_TRUE(bitwise_equal(a.vx, b.vx));
+      EXPECT_TRUE(bitwise_equal(a.vy, b.vy));
+      std::size_t broken_b = 0, inter_b = 0;
+      other.sim->model().broken_bond_counts(broken_b, inter_b);
+      EXPECT_EQ(broken_b, broken);
+      EXPECT_EQ(inter_b, inter);
+    }
+  }
+}
+
+// The neighbour-list path holds the same bonds with the same coefficients,
+// so for one displacement field it gives the stencil path's forces up to the
+// rounding of a different summation order, and breaks the same bonds.
+TEST(KernelPaths, NeighbourListGivesTheStencilForces) {
+  struct Case {
+    std::string material;
+    std::vector<std::string> set;
+  };
+  // The third case is cubic with 2 C44 = C11 - C12 (isotropic constants).
+  for (const Case& k : {Case{"osb_cubic", {}}, Case{"bb_cubic", {}}, Case{"osb_cubic", {"material.C44=48.35e9"}}}) {
+    SCOPED_TRACE(k.material + (k.set.empty() ? "" : " " + k.set[0]));
+    auto stencil = model_from_text(cracked_polycrystal(k.material), true, k.set);
+    auto list = model_from_text(cracked_polycrystal(k.material, "neighbour_list"), true, k.set);
+    ASSERT_TRUE(list->bonds.use_neighbour_list);
+    ASSERT_FALSE(stencil->bonds.use_neighbour_list);
+    ASSERT_EQ(stencil->bonds.bond_count, list->bonds.bond_count);
+    // A smooth field with strains of 1 to 3 %, beyond the critical
+    // stretch in places, plus a rotation (the kernels are
+    // nonlinear in the rotation).
+    for (Model* m : {stencil.get(), list.get()}) {
+      for (auto c : m->points) {
+        const Vec2 x = m->grid.position(c);
+        m->fields.ux[c] = 2e-2 * x.x * (1.0 + 200.0 * x.y) - 1e-2 * x.y;
+        m->fields.uy[c] = 1e-6 * std::sin(2000.0 * x.x) + 1e-2 * x.x;
+      }
+      m->internal_force(true);
+    }
+    double fmax = 0.0, diff = 0.0;
+    for (auto c : stencil->points) {
+      fmax = std::max({fmax, std::abs(stencil->fields.fx[c]), std::abs(stencil->fields.fy[c])});
+      diff = std::max({diff, std::abs(stencil->fields.fx[c] - list->fields.fx[c]),
+                       std::abs(stencil->fields.fy[c] - list->fields.fy[c])});
+    }
+    ASSERT_GT(fmax, 0.0);
+    // ~100 bonds of one point summed in another order: a few ulps of the
+    // largest bond force each, well under 1e-12 of the largest net force.
+    EXPECT_LT(diff, 1e-12 * fmax);
+    std::size_t broken_s = 0, broken_l = 0, inter_s = 0, inter_l = 0;
+    stencil->broken_bond_counts(broken_s, inter_s);
+    list->broken_bond_counts(broken_l, inter_l);
+    EXPECT_GT(broken_s, 0u);
+    EXPECT_EQ(broken_s, broken_l);
+    EXPECT_EQ(inter_s, inter_l);
+  }
+}
+
+// Allocate only what the scene needs: a damage-free scene without
+// pre-cracks holds no bond state, a static one no velocities.
+TEST(KernelPaths, DamageFreeSceneHoldsNoBondState) {
+  const std::string head =
+      "[scene]\nthickness = 1.0e-4\n[lattice]\nspacing = 5.0e-5\nhorizon_factor = 3.0\n"
+      "[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [1.0e-2, 1.0e-3]\n"  // rows of 200 points
+      "[material]\ntype = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\n";
+  const std::string tail =
+      "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-1.0, 0.0]\n"
+      "[solver]\ntype = \"velocity_verlet\"\nsteps = 1\n[output]\nframes = false\npicture = false\n";
+  const std::string plain = head + tail;
+  auto elastic = model_from_text(plain, true);
+  EXPECT_FALSE(elastic->bonds.has_bond_state);
+  EXPECT_EQ(elastic->bonds.bond_state_bytes(), 0u);
+  EXPECT_TRUE(elastic->bonds.alive.empty());
+
+  auto fracturing =
+      model_from_text(head + "fracture_toughness = 58.4e6\n" + tail + "[damage]\ntype = \"critical_stretch\"\n", true);
+  EXPECT_TRUE(fracturing->bonds.has_bond_state);
+  // One bit per bond, rounded up to 64-bit words per segment and offset:
+  // a row of 200 points is a deep run of 194 (4 words) between two shallow
+  // runs of 3 (a word each), 1.92 bits per bond; at most 2.
+  EXPECT_GT(fracturing->bonds.bond_state_bytes(), 0u);
+  EXPECT_LT(fracturing->bonds.bond_state_bytes(), fracturing->bonds.bond_count / 4);
+
+  auto statics = model_from_text(plain, false);
+  EXPECT_TRUE(statics->fields.vx.empty());
+  EXPECT_TRUE(statics->fields.vy.empty());
+  EXPECT_LT(statics->point_bytes(), elastic->point_bytes());
+}
+
+}  // namespace
+}  // namespace pdsim::test

@@ -386,7 +386,11 @@ bool Simulation::iteration(long it, double residual, double tolerance) {
     progress_ = std::make_unique<Progress>("iterations", solver_.integer("max_iterations"), !options_.quiet);
   }
   if (it % 10 == 0) {
-    progress_->update(it, "residual " + format_sig(residual, 3) + " (tolerance " + format_sig(tolerance, 2) + ")");
+    // A solver that cannot see its residual each iteration (cg_static inside
+    // Eigen's CG) passes NaN: the line then shows progress only.
+    progress_->update(it, std::isnan(residual) ? std::string()
+                                               : "residual " + format_sig(residual, 3) + " (tolerance " +
+                                                     format_sig(tolerance, 2) + ")");
   }
   return !interrupted();
 }

@@ -42,7 +42,8 @@ std::string usage() {
         "  pdsim study STUDY.toml [--set KEY=VALUE]... [--out DIR] [--threads N] [--resume] [--verbose]\n"
         "                                                run every case of a study (docs/studies.md); writes\n"
         "                                                results.csv, report.md, plots/ and cases/<n>_<name>/\n"
-        "  pdsim plugins [NAME]                          list plugins, or one plugin's parameters\n\n"
+        "  pdsim plugins [NAME]                          list plugins, or one plugin's parameters\n"
+        "  pdsim keys                                    the framework's own scene keys\n\n"
      << visible_options()
      << "\nExit codes: 0 success, 2 invalid input (scene, override, plugin), 3 numerical failure,\n"
         "130/143 interrupted (SIGINT/SIGTERM), 1 anything else.\n";

@@ -11,6 +11,8 @@ class Registry;
 namespace pdsim::cli {
 
 int command_plugins(const Registry& registry, const Options& o);
+// `pdsim keys`: the framework's own scene keys (plugin sections: `pdsim plugins NAME`).
+int command_keys();
 int command_compare(const Registry& registry, const Options& o);
 // argv: the command line as given, for the commands of report.md.
 int command_study(const Registry& registry, const Options& o, const std::vector<std::string>& argv);

@@ -1,10 +1,12 @@
-// `pdsim plugins [NAME]`: what is loaded, and one plugin's parameters.
+// `pdsim plugins [NAME]`: what is loaded, and one plugin's parameters;
+// `pdsim keys`: the framework's own scene sections, in the same layout.
 #include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
 #include "pdsim/core/errors.hpp"
 #include "pdsim/plugin/registry.hpp"
+#include "pdsim/scene/scene_schema.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim::cli {
@@ -56,6 +58,14 @@ int command_plugins(const Registry& registry, const Options& o) {
     print_schema(p->descriptor.schema, "  ");
     std::printf("\n");
   }
+  return kExitOk;
+}
+
+int command_keys() {
+  std::printf("Scene keys of the framework (the sections that select a plugin by `type` take that\n"
+              "plugin's parameters as well: pdsim plugins NAME)\n\n");
+  std::printf("  %-26s %-16s %-12s %s\n", "KEY", "TYPE", "UNIT", "DEFAULT");
+  print_schema(scene_schema(), "  ");
   return kExitOk;
 }
 

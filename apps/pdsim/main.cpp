@@ -89,10 +89,11 @@ int dispatch(const cli::Options& o, Registry& registry, const std::vector<std::s
     return o.help ? kExitOk : kExitInvalidInput;
   }
   if (o.command != "run" && o.command != "check" && o.command != "plugins" && o.command != "compare" &&
-      o.command != "study") {
+      o.command != "study" && o.command != "keys") {
     throw InputError("unknown command '" + o.command +
-                     "' (commands: run, check, compare, study, plugins; see pdsim --help)");
+                     "' (commands: run, check, compare, study, plugins, keys; see pdsim --help)");
   }
+  if (o.command == "keys") return cli::command_keys();
   load_plugins(registry, o);
   if (o.command == "plugins") return cli::command_plugins(registry, o);
   if (o.command == "check") return command_check(registry, o);

@@ -159,6 +159,17 @@ TEST(Cli, PluginsNamePrintsTheParameters) {
   EXPECT_CONTAINS(m.output, "Pa");
 }
 
+// `pdsim keys` documents the framework's own sections from the schema the
+// validator uses: the keys, their units and defaults.
+TEST(Cli, KeysPrintsTheFrameworkSchema) {
+  const CommandResult r = run_pdsim({"keys"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"lattice", "horizon_factor", "default 3.0", "thickness", "required", "checkpoint_every",
+                        "energy_every", "grain_boundary_coefficient", "no_fail"}) {
+    EXPECT_CONTAINS(r.output, s);
+  }
+}
+
 TEST(Cli, PluginsUnknownNameIsInvalidInput) {
   const CommandResult r = run_pdsim({"plugins", "nosuch"});
   EXPECT_EQ(r.exit_code, 2) << r.output;

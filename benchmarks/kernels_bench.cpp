@@ -66,7 +66,6 @@ void report(benchmark::State& state, const Model& m) {
   state.counters["bonds"] = static_cast<double>(m.bonds.bond_count);
 }
 
-// args: model, points per side, horizon factor x 10, damage
 // args: model, points per side, horizon factor x 10, damage (0 none, 1 on,
 // 2 bond state allocated but the damage test skipped)
 void BM_Force(benchmark::State& state) {
@@ -116,6 +115,7 @@ void BM_S43(benchmark::State& state) {
     overrides.push_back("crack.bottom.from=[0.0, -3.0e-3]");
     overrides.push_back("crack.bottom.to=[0.0, -2.9e-3]");
   }
+  state.SetLabel("osb_cubic s43");
   Fixture f;
   f.scene = std::make_unique<Scene>(load_scene(scene_path, overrides, registry()));
   f.model = Model::build(*f.scene, registry(), ModelNeeds{true});

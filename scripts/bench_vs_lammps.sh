@@ -9,7 +9,8 @@
 # time (its pair time is almost all of the loop).
 # pdsim: the s43 benchmark configuration, share/scenes/paper/s43 at 250 x 250
 # points (spacing 2e-5 m), m = 6, osb_cubic with damage, 200 steps, frames
-# off, with 1 and then 2 threads; the figure is summary.json's
+# off (and energy.csv every 20 steps: by default a 200-step run records it
+# every step), with 1 and then 2 threads; the figure is summary.json's
 # bond_visits_per_second (existing bonds x force evaluations / seconds in
 # the force), and beside it the stepping loop (outputs included, set-up not)
 # as bonds x steps / (wall - set-up seconds).
@@ -43,7 +44,8 @@ for r in $(seq "$repeat"); do
 done
 
 s43=(share/scenes/paper/s43_fe_poly_dynamic.toml --set lattice.spacing=2.0e-5 --set lattice.horizon_factor=6
-     --set material.type=osb_cubic --set solver.steps=200 --set output.frames=false --set output.picture=false)
+     --set material.type=osb_cubic --set solver.steps=200 --set output.frames=false --set output.picture=false
+     --set output.energy_every=20)
 declare -A best best_run
 for threads in 1 2; do
   best[$threads]=0

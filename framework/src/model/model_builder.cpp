@@ -596,9 +596,12 @@ void ModelBuilder::allocate_fields() {
 }
 
 void ModelBuilder::make_blocks() {
-  // About 4096 points per block: enough work to hide the per-block virtual
-  // call, small enough to balance two or more threads.
-  constexpr std::size_t kPointsPerBlock = 4096;
+  // About 1024 points per block (some 10^5 bond visits): enough work to
+  // hide the per-block virtual call, and enough blocks (60 on the s43
+  // benchmark lattice) that dynamic scheduling balances two or more
+  // threads.  The blocks never change a result: each point sums its own
+  // bonds in stencil order whichever thread runs its block.
+  constexpr std::size_t kPointsPerBlock = 1024;
   std::vector<Block>& blocks = m_->blocks_;
   const BondSystem& B = m_->bonds;
   if (B.use_neighbour_list) {

@@ -1,0 +1,20 @@
+# s43: share of broken bonds joining two grains, BB against OSB
+# Redraw with: gnuplot intergranular_fraction_vs_gbc.gp
+if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {
+  set terminal pngcairo size 960,640 noenhanced font 'Sans,11'
+} else {
+  set terminal png size 960,640 noenhanced
+}
+if (!exists('output_file')) output_file = 'intergranular_fraction_vs_gbc.png'
+set output output_file
+set title 's43: share of broken bonds joining two grains, BB against OSB'
+set xlabel 'microstructure.grain_boundary_coefficient'
+set ylabel 'crack.intergranular_fraction'
+set grid
+set key below
+set format y '%g'
+set format x '%g'
+set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05
+plot 'intergranular_fraction_vs_gbc.dat' index 0 using 1:2 with linespoints lw 1.5 pt 7 ps 1.1 title 'material.type = osb_cubic', \
+     'intergranular_fraction_vs_gbc.dat' index 1 using 1:2 with linespoints lw 1.5 pt 7 ps 1.1 title 'material.type = bb_cubic'
+unset output

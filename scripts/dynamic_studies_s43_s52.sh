@@ -315,6 +315,95 @@ if all(os.path.exists(os.path.join(d, 'summary.json')) for d in dirs):
         lines += ['', 'Paths: jaccard %.3f, rms distance %.3f mm.' % (j, d)]
     lines.append('')
 
+# Pictures like the top rows of the paper's Figs. 9-14 and 21-23: the grains
+# coloured by orientation where the frame has it (s52: blue -45 deg, white 0,
+# red +45 deg, the same scale for every case, so a [-10, 10] plate looks
+# pale), else in arbitrary pale colours (s43, bb_vs_osb); boundaries grey,
+# cracked points (damage >= 0.4) black.  One grains_cracks.png per case (SIZE px
+# square) and grains_cracks_sheet.png per study, its cells laid out as the
+# study's damage sheet (rows and columns in order of appearance).
+import zlib
+
+SIZE, GAP = 240, 12
+
+def write_png(path, w, h, rows):
+    raw = b''.join(b'\x00' + bytes(r) for r in rows)
+    def chunk(t, d):
+        c = struct.pack('>I', len(d)) + t + d
+        return c + struct.pack('>I', zlib.crc32(t + d) & 0xffffffff)
+    png = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', w, h, 8, 2, 0, 0, 0))
+    png += chunk(b'IDAT', zlib.compress(raw, 9)) + chunk(b'IEND', b'')
+    open(path, 'wb').write(png)
+
+def colour(o):
+    t = max(-1.0, min(1.0, o / 45.0))
+    if t < 0:
+        return (int(255 * (1 + t) + 40 * -t), int(255 * (1 + t) + 90 * -t), 255)
+    return (255, int(255 * (1 - t) + 60 * t), int(255 * (1 - t) + 50 * t))
+
+def grains_picture(case_dir):
+    frames = sorted(glob.glob(os.path.join(case_dir, '*.vtu')))
+    if not frames:
+        return None
+    a = read_vtu(frames[-1])
+    if 'grain' not in a:
+        return None
+    pts, dmg, grain = a['Points'], a['damage'], a['grain']
+    ori = a.get('orientation_deg')
+    def pastel(g):  # frames without orientations: grains in arbitrary pale colours
+        h = (g * 2654435761) & 0xffffff
+        return (150 + (h & 0xff) * 105 // 255, 150 + ((h >> 8) & 0xff) * 105 // 255, 150 + ((h >> 16) & 0xff) * 105 // 255)
+    xs = sorted({round(pts[3 * k], 9) for k in range(len(dmg))})
+    dx = min(b - a_ for a_, b in zip(xs, xs[1:]))
+    n = int(round(5.0e-3 / dx))
+    at = {}
+    for k in range(len(dmg)):
+        at[(int((pts[3 * k] - X0) / dx), int((pts[3 * k + 1] - Y0) / dx))] = k
+    img = []
+    for py in range(SIZE):
+        j = n - 1 - py * n // SIZE
+        row = []
+        for px in range(SIZE):
+            i = px * n // SIZE
+            k = at.get((i, j))
+            if k is None:
+                row += (255, 255, 255)
+            elif dmg[k] >= 0.4:
+                row += (0, 0, 0)
+            else:
+                edge = any(at.get(q) is not None and grain[at[q]] != grain[k] for q in ((i + 1, j), (i, j + 1)))
+                row += (120, 120, 120) if edge else (colour(ori[k]) if ori is not None else pastel(grain[k]))
+        img.append(row)
+    write_png(os.path.join(case_dir, 'grains_cracks.png'), SIZE, SIZE, img)
+    return img
+
+def grains_sheet(study, row_key, col_key):
+    rows = rows_of(study)
+    if not rows:
+        return
+    rv, cv = [], []
+    for r in rows:
+        if r[row_key] not in rv: rv.append(r[row_key])
+        if r[col_key] not in cv: cv.append(r[col_key])
+    W = len(cv) * (SIZE + GAP) + GAP
+    H = len(rv) * (SIZE + GAP) + GAP
+    sheet = [[255] * (3 * W) for _ in range(H)]
+    for r in rows:
+        img = grains_picture(os.path.join(out, study, r['folder']))
+        if img is None:
+            continue
+        y0 = GAP + rv.index(r[row_key]) * (SIZE + GAP)
+        x0 = GAP + cv.index(r[col_key]) * (SIZE + GAP)
+        for y in range(SIZE):
+            sheet[y0 + y][3 * x0:3 * (x0 + SIZE)] = img[y]
+    write_png(os.path.join(out, study, 'grains_cracks_sheet.png'), W, H, sheet)
+    lines.extend(['## %s: grains_cracks_sheet.png' % study, '',
+                  'Rows (%s): %s.  Columns (%s): %s.' % (row_key, '; '.join(rv), col_key, '; '.join(cv)), ''])
+
+grains_sheet('s43_convergence', 'scene.name', 'lattice.spacing')
+grains_sheet('s52_anisotropy', 'microstructure.grain_boundary_coefficient', 'scene.name')
+grains_sheet('bb_vs_osb_s43', 'material.type', 'microstructure.grain_boundary_coefficient')
+
 open(os.path.join(out, 's43_s52_path_comparison.md'), 'w').write('\n'.join(lines) + '\n')
 print('\n'.join(lines))
 PY

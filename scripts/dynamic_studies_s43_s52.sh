@@ -71,11 +71,27 @@ def read_vtu(path):
         arrays[name] = struct.unpack_from('<%d%s' % (n // struct.calcsize(fmt), fmt), raw, off + hsize)
     return arrays
 
+_frames = {}
+
+def final_frame(case_dir):
+    """The arrays of a case's last VTK frame (None without frames)."""
+    if case_dir not in _frames:
+        frames = sorted(glob.glob(os.path.join(case_dir, '*.vtu')))
+        _frames[case_dir] = read_vtu(frames[-1]) if frames else None
+    return _frames[case_dir]
+
+def lattice_index(a):
+    """Spacing and {(i, j): point} of a frame; points sit at cell centres,
+    (x - x0) / dx = i + 1/2, so the floor is exact."""
+    pts, n = a['Points'], len(a['damage'])
+    xs = sorted({round(pts[3 * k], 9) for k in range(n)})
+    dx = min(b - a_ for a_, b in zip(xs, xs[1:]))
+    return dx, {(int((pts[3 * k] - X0) / dx), int((pts[3 * k + 1] - Y0) / dx)): k for k in range(n)}
+
 def cracked_bins(case_dir):
-    frames = sorted(glob.glob(os.path.join(case_dir, '*.vtu')))
-    if not frames:
+    a = final_frame(case_dir)
+    if a is None:
         return None
-    a = read_vtu(frames[-1])
     pts, dmg = a['Points'], a['damage']
     bins = set()
     for k, d in enumerate(dmg):
@@ -137,18 +153,11 @@ def misorientation(case_dir):
     deg) averaged over all neighbouring point pairs of two grains, and over
     those pairs whose two points are both cracked (damage >= 0.4).  Needs
     the orientation_deg field in the frame."""
-    frames = sorted(glob.glob(os.path.join(case_dir, '*.vtu')))
-    if not frames:
+    a = final_frame(case_dir)
+    if a is None or 'orientation_deg' not in a:
         return None
-    a = read_vtu(frames[-1])
-    if 'orientation_deg' not in a:
-        return None
-    pts, dmg, grain, ori = a['Points'], a['damage'], a['grain'], a['orientation_deg']
-    xs = sorted({round(pts[3 * k], 9) for k in range(len(dmg))})
-    dx = min(b - a_ for a_, b in zip(xs, xs[1:]))
-    at = {}
-    for k in range(len(dmg)):
-        at[(round((pts[3 * k] - X0) / dx), round((pts[3 * k + 1] - Y0) / dx))] = k
+    dmg, grain, ori = a['damage'], a['grain'], a['orientation_deg']
+    dx, at = lattice_index(a)
     all_s = all_n = cr_s = cr_n = 0
     for (i, j), k in at.items():
         for q in ((i + 1, j), (i, j + 1)):
@@ -166,10 +175,10 @@ def misorientation(case_dir):
 
 def damaged_share(case_dir):
     """Share of the points with damage >= 0.1 (cracked or not): diffuse damage."""
-    frames = sorted(glob.glob(os.path.join(case_dir, '*.vtu')))
-    if not frames:
+    a = final_frame(case_dir)
+    if a is None:
         return float('nan')
-    d = read_vtu(frames[-1])['damage']
+    d = a['damage']
     return sum(1 for v in d if v >= 0.1) / len(d)
 
 def time_to_length(case_dir, length):
@@ -342,23 +351,16 @@ def colour(o):
     return (255, int(255 * (1 - t) + 60 * t), int(255 * (1 - t) + 50 * t))
 
 def grains_picture(case_dir):
-    frames = sorted(glob.glob(os.path.join(case_dir, '*.vtu')))
-    if not frames:
+    a = final_frame(case_dir)
+    if a is None or 'grain' not in a:
         return None
-    a = read_vtu(frames[-1])
-    if 'grain' not in a:
-        return None
-    pts, dmg, grain = a['Points'], a['damage'], a['grain']
+    dmg, grain = a['damage'], a['grain']
     ori = a.get('orientation_deg')
     def pastel(g):  # frames without orientations: grains in arbitrary pale colours
         h = (g * 2654435761) & 0xffffff
         return (150 + (h & 0xff) * 105 // 255, 150 + ((h >> 8) & 0xff) * 105 // 255, 150 + ((h >> 16) & 0xff) * 105 // 255)
-    xs = sorted({round(pts[3 * k], 9) for k in range(len(dmg))})
-    dx = min(b - a_ for a_, b in zip(xs, xs[1:]))
+    dx, at = lattice_index(a)
     n = int(round(5.0e-3 / dx))
-    at = {}
-    for k in range(len(dmg)):
-        at[(int((pts[3 * k] - X0) / dx), int((pts[3 * k + 1] - Y0) / dx))] = k
     img = []
     for py in range(SIZE):
         j = n - 1 - py * n // SIZE

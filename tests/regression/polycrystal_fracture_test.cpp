@@ -155,7 +155,7 @@ TEST(PolycrystalFracture, IntergranularShareIsHigherAtGbcHalfThanAtGbcTwo) {
 // thread count); another seed gives another microstructure, so the check is
 // not vacuous.
 TEST(PolycrystalFracture, SameSeedGivesIdenticalResults) {
-  const long steps = 150;  // past initiation (about 1 us here)
+  const long steps = 200;  // past initiation (about 1.7 us here)
   Ran a = run(steps, {}, 1);
   Ran b = run(steps, {}, 2);
   Ran other = run(0, {"microstructure.seed=2"});

@@ -19,13 +19,36 @@ void get(std::istream& i, T& v) {
 }
 }  // namespace
 
+// The initial damage zone of SPEC 10: points cracked at t = 0, or within dx
+// of a notch surface.  A pre-crack is read as a notch of zero width whose
+// two faces are the segment, so points within dx of a pre-crack segment
+// (its tip included) belong to the zone as well: beside a pre-crack the
+// damage index starts just under the threshold (about 0.39 at m = 3), and a
+// few bonds breaking near the free edge would otherwise count as an
+// initiation at the crack mouth instead of at its tip.
 CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(threshold) {
   const Grid& g = m.grid;
+  const double reach = g.dx() * (1.0 + 1e-9);
   initial_zone_.assign(g.cells(), 0);
   const auto phi = m.damage_index();
   for (auto c : m.points) {
     const Vec2 p = g.position(c);
-    if (phi[c] >= threshold_ || m.body.distance_to_cutouts(p) <= g.dx() * (1.0 + 1e-9)) initial_zone_[c] = 1;
+    bool zone = phi[c] >= threshold_ || m.body.distance_to_cutouts(p) <= reach;
+    for (const auto& crack : m.body.cracks()) zone = zone || distance_to_segment(p, crack.from, crack.to) <= reach;
+    if (zone) initial_zone_[c] = 1;
+  }
+  // Cells within 1.5 dx (the 8 neighbours) of a point of the zone, whatever
+  // the damage of that point: a crack that starts there (at the corner of
+  // a square notch, say) is connected to the notch from its first step.
+  near_zone_.assign(g.cells(), 0);
+  for (auto c : m.points) {
+    if (!initial_zone_[c]) continue;
+    for (int dj = -1; dj <= 1; ++dj) {
+      for (int di = -1; di <= 1; ++di) {
+        const auto n = c + di + dj * g.stride();
+        if (g.exists(n)) near_zone_[n] = 1;
+      }
+    }
   }
   for (const auto& crack : m.body.cracks()) origins_.push_back(crack.to);
   for (const auto& cut : m.body.cutouts()) origins_.push_back(cut.shape->root());
@@ -34,27 +57,29 @@ CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(thresh
 void CrackTracker::observe(const Model& m, double t) {
   const Grid& g = m.grid;
   const auto phi = m.damage_index();
-  bool outside = false;
-  for (auto c : m.points) {
-    if (phi[c] >= threshold_ && !initial_zone_[c] && g.kind(c) == PointKind::Material) {
-      if (!outside && initiation_time_ < 0) first_point_ = g.position(c);
-      outside = true;
-      break;
+  if (initiation_time_ < 0) {
+    for (auto c : m.points) {
+      if (phi[c] >= threshold_ && !initial_zone_[c] && g.kind(c) == PointKind::Material) {
+        first_point_ = g.position(c);
+        initiation_time_ = t;
+        break;
+      }
     }
   }
-  if (outside && initiation_time_ < 0) initiation_time_ = t;
   if (initiation_time_ < 0) {
     rows_.push_back({t, 0.0, std::nan(""), std::nan("")});
     return;
   }
-  // Cracked points connected to the initial zone or to a root.
+  // Cracked points connected (8 neighbours) to the initial zone or to a
+  // root.  Seeds: cracked points within 1.5 dx of a point of the zone or of
+  // a root.
   std::vector<Vec2> roots = origins_;
   if (roots.empty()) roots.push_back(first_point_);
   std::vector<unsigned char> seen(g.cells(), 0);
   std::vector<std::ptrdiff_t> stack;
   for (auto c : m.points) {
     if (phi[c] < threshold_) continue;
-    bool seed = initial_zone_[c];
+    bool seed = near_zone_[c];
     for (const auto& r : roots) seed = seed || norm(g.position(c) - r) <= 1.5 * g.dx();
     if (seed) {
       seen[c] = 1;
@@ -69,6 +94,11 @@ void CrackTracker::observe(const Model& m, double t) {
       }
     }
   }
+  // The length: the largest distance from a root to a connected cracked
+  // point outside the initial zone.  The zone's own points (the faces of a
+  // pre-crack, cracked from t = 0, or the rim of a notch) connect the set
+  // but are the notch, not the crack: counted, the points of a pre-crack's
+  // mouth would add its length (0.4 mm in s43) from the first step on.
   double length = 0.0;
   Vec2 tip{std::nan(""), std::nan("")};
   bool reached_boundary = false;
@@ -77,13 +107,15 @@ void CrackTracker::observe(const Model& m, double t) {
     const auto c = stack.back();
     stack.pop_back();
     const Vec2 p = g.position(c);
-    double d = std::numeric_limits<double>::infinity();
-    for (const auto& r : roots) d = std::min(d, norm(p - r));
-    if (d > length) {
-      length = d;
-      tip = p;
+    if (!initial_zone_[c]) {
+      double d = std::numeric_limits<double>::infinity();
+      for (const auto& r : roots) d = std::min(d, norm(p - r));
+      if (d > length) {
+        length = d;
+        tip = p;
+      }
+      if (outer.distance_to_boundary(p) <= 1.5 * g.dx()) reached_boundary = true;
     }
-    if (!initial_zone_[c] && outer.distance_to_boundary(p) <= 1.5 * g.dx()) reached_boundary = true;
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
         const auto n = c + di + dj * g.stride();

@@ -2,9 +2,14 @@
 // Fracture metrics of SPEC 10, with its defaults:
 // - a point is cracked when its damage reaches the threshold (0.4);
 // - initiation: the first time a cracked point lies outside the initial
-//   damage zone (points cracked at t = 0, or within dx of a notch surface);
+//   damage zone (points cracked at t = 0, or within dx of a notch surface;
+//   a pre-crack counts as a notch of zero width, so points within dx of a
+//   pre-crack segment are in the zone too);
 // - length: the largest distance from a notch root or pre-crack tip to a
-//   cracked point connected (8-neighbours) to the initial zone or a root;
+//   cracked point outside the initial zone and connected (8 neighbours,
+//   through cracked points of any kind) to a root or to a point of the
+//   initial zone, whatever that point's damage (seeds: cracked points
+//   within 1.5 dx of a root or of a zone point);
 // - average speed: the length at the end, or when the crack first reaches
 //   the outer boundary, over the time since initiation.
 #include <iosfwd>
@@ -34,6 +39,7 @@ class CrackTracker {
  private:
   double threshold_;
   std::vector<unsigned char> initial_zone_;  // per cell
+  std::vector<unsigned char> near_zone_;     // per cell: within 1.5 dx of the zone
   std::vector<Vec2> origins_;
   std::vector<CrackRow> rows_;
   double initiation_time_ = -1.0;

@@ -480,10 +480,15 @@ void ModelBuilder::build_bonds() {
         s.cell0 = c;
         s.table = table_of[c];
         s.deep = s.table >= 0;
+        // Shallow runs are cut where the family becomes complete (bulk) or
+        // stops being so: the bulk part of a row has every bond, so with all
+        // of them alive it takes the unmasked loop, while the points by a
+        // free surface (whose missing neighbours clear their alive bits)
+        // would otherwise make the whole row masked.
         int len = 0;
         while (i + len < g.nx() && len < kMaxSegmentLength) {
           const auto cc = g.index(i + len, j);
-          if (!g.exists(cc) || table_of[cc] != s.table) break;
+          if (!g.exists(cc) || table_of[cc] != s.table || bulk[cc] != bulk[c]) break;
           ++len;
         }
         s.length = len;

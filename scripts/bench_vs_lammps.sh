@@ -5,8 +5,11 @@
 #   scripts/bench_vs_lammps.sh [BUILD_DIR]        default build/
 #
 # LAMMPS: ../shared/peers/lammps_peri_lps.in with -var n 40 -var s 50, one
-# OpenMP thread, one process; visits = full neighbour count x steps / loop
-# time (its pair time is almost all of the loop).
+# OpenMP thread, one process; visits = its peridynamic bonds ("total # of
+# bonds", 112 partners per point, each direction counted as in pdsim) x steps
+# / loop time (its pair time is almost all of the loop).  Its neighbour list
+# ("Total # of neighbors", 9.2 M) also holds the skin beyond the horizon and
+# is not the bond count.
 # pdsim: the s43 benchmark configuration, share/scenes/paper/s43 at 250 x 250
 # points (spacing 2e-5 m), m = 6, osb_cubic with damage, 200 steps, frames
 # off (and energy.csv every 20 steps: by default a 200-step run records it
@@ -37,9 +40,9 @@ for r in $(seq "$repeat"); do
   (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/$peers/lammps_peri_lps.in" -var n 40 -var s 50 -log none -echo none >lammps.txt 2>&1) ||
     { cat "$work/lammps.txt" >&2; echo "bench: LAMMPS failed" >&2; exit 1; }
   loop="$(sed -n 's/^Loop time of \([0-9.e+-]*\) on .* for \([0-9]*\) steps.*/\1 \2/p' "$work/lammps.txt")"
-  neigh="$(sed -n 's/^Total # of neighbors = *\([0-9]*\).*/\1/p' "$work/lammps.txt")"
-  rate="$(awk -v l="$loop" -v n="$neigh" 'BEGIN{split(l,a," "); printf "%.6g", n*a[2]/a[1]}')"
-  echo "bench: lammps peri/lps run $r: $neigh neighbours x ${loop#* } steps in ${loop%% *} s = $rate visits/s"
+  bonds="$(sed -n 's/^ *total # of bonds = *\([0-9]*\).*/\1/p' "$work/lammps.txt")"
+  rate="$(awk -v l="$loop" -v n="$bonds" 'BEGIN{split(l,a," "); printf "%.6g", n*a[2]/a[1]}')"
+  echo "bench: lammps peri/lps run $r: $bonds bonds x ${loop#* } steps in ${loop%% *} s = $rate visits/s"
   lammps_best="$(awk -v a="$lammps_best" -v b="$rate" 'BEGIN{print (b>a)?b:a}')"
 done
 

@@ -23,22 +23,8 @@ std::string pulled_plate(int nx, int ny, const std::string& solver, const std::s
          "[solver]\ntype = \"velocity_verlet\"\n" + solver + "[output]\nframes = false\nenergy_every = 5\n" + extra;
 }
 
-struct RunResult {
-  std::unique_ptr<Scene> scene;
-  std::unique_ptr<Simulation> sim;
-  int code = -1;
-};
-
-RunResult run_scene(const std::string& text) {
-  RunResult r;
-  r.scene = std::make_unique<Scene>(scene_from_text(text));
-  RunOptions o;
-  o.quiet = true;
-  o.write_outputs = false;
-  r.sim = std::make_unique<Simulation>(*r.scene, plugins(), o);
-  r.code = r.sim->run();
-  return r;
-}
+using RunResult = InProcessRun;
+RunResult run_scene(const std::string& text) { return run_in_process(text); }
 
 // |kinetic + strain - external work| <= 1 % of the external work throughout
 // a velocity-driven run (the work of the driven layers is taken through

@@ -35,20 +35,11 @@ std::string cracked_polycrystal(const std::string& material, const std::string& 
          "[output]\nframes = false\npicture = false\n";
 }
 
-struct Finished {
-  std::unique_ptr<Scene> scene;
-  std::unique_ptr<Simulation> sim;
-};
+using Finished = InProcessRun;
 
 Finished run_with_threads(const std::string& text, int threads) {
-  Finished f;
-  f.scene = std::make_unique<Scene>(scene_from_text(text));
-  RunOptions o;
-  o.quiet = true;
-  o.write_outputs = false;
-  o.threads = threads;
-  f.sim = std::make_unique<Simulation>(*f.scene, plugins(), o);
-  EXPECT_EQ(f.sim->run(), 0);
+  Finished f = run_in_process(text, {}, threads);
+  EXPECT_EQ(f.code, 0);
   return f;
 }
 

@@ -73,19 +73,11 @@ frames = false
 )";
 }
 
-struct Solved {
-  std::unique_ptr<Scene> scene;
-  std::unique_ptr<Simulation> sim;
-};
+using Solved = InProcessRun;
 
 Solved solve(const std::string& text) {
-  Solved s;
-  s.scene = std::make_unique<Scene>(scene_from_text(text));
-  RunOptions o;
-  o.quiet = true;
-  o.write_outputs = false;
-  s.sim = std::make_unique<Simulation>(*s.scene, plugins(), o);
-  EXPECT_EQ(s.sim->run(), 0);
+  Solved s = run_in_process(text);
+  EXPECT_EQ(s.code, 0);
   return s;
 }
 

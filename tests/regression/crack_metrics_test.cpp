@@ -35,24 +35,10 @@ namespace {
 
 constexpr double kThreshold = 0.4;  // SPEC 10: cracked at damage >= 0.4
 
-struct Ran {
-  std::unique_ptr<Scene> scene;
-  std::unique_ptr<Simulation> sim;
-  int code = -1;
-  const Model& model() const { return sim->model(); }
-  const CrackSummary& crack() const { return sim->summary().crack; }
-};
+using Ran = InProcessRun;
 
 Ran run_text(const std::string& text, const std::vector<std::string>& overrides) {
-  Ran r;
-  r.scene = std::make_unique<Scene>(scene_from_text(text, overrides));
-  RunOptions o;
-  o.quiet = true;
-  o.write_outputs = false;
-  o.threads = 1;
-  r.sim = std::make_unique<Simulation>(*r.scene, plugins(), o);
-  r.code = r.sim->run();
-  return r;
+  return run_in_process(text, overrides, 1);
 }
 
 // Cracked points at the end of `now` that lie outside the initial zone of

@@ -44,23 +44,11 @@ std::vector<std::string> coarse(long steps, const std::vector<std::string>& more
   return o;
 }
 
-struct Ran {
-  std::unique_ptr<Scene> scene;
-  std::unique_ptr<Simulation> sim;
-  int code = -1;
-};
+using Ran = InProcessRun;
 
 Ran run(long steps, const std::vector<std::string>& overrides = {}, int threads = 1) {
-  const int previous = omp_get_max_threads();
-  omp_set_num_threads(threads);
-  Ran r;
-  r.scene = std::make_unique<Scene>(scene_from_text(s43_text(), coarse(steps, overrides)));
-  RunOptions o;
-  o.quiet = true;
-  o.write_outputs = false;
-  o.threads = threads;
-  r.sim = std::make_unique<Simulation>(*r.scene, plugins(), o);
-  r.code = r.sim->run();
+  const int previous = omp_get_max_threads();  // the run sets the OpenMP count
+  Ran r = run_in_process(s43_text(), coarse(steps, overrides), threads);
   omp_set_num_threads(previous);
   return r;
 }

@@ -54,24 +54,10 @@ std::string notched_crystal(double orientation_deg, long steps) {
          "[output]\nframes = false\npicture = false\nenergy_every = 1\n";
 }
 
-struct Finished {
-  std::unique_ptr<Scene> scene;
-  std::unique_ptr<Simulation> sim;
-  int code = -1;
-  const Model& model() const { return sim->model(); }
-  const CrackSummary& crack() const { return sim->summary().crack; }
-};
+using Finished = InProcessRun;
 
 Finished run_crystal(double orientation_deg, long steps, int threads = 1) {
-  Finished f;
-  f.scene = std::make_unique<Scene>(scene_from_text(notched_crystal(orientation_deg, steps)));
-  RunOptions o;
-  o.quiet = true;
-  o.write_outputs = false;
-  o.threads = threads;
-  f.sim = std::make_unique<Simulation>(*f.scene, plugins(), o);
-  f.code = f.sim->run();
-  return f;
+  return run_in_process(notched_crystal(orientation_deg, steps), {}, threads);
 }
 
 // 400 steps (6.4 us): the crack starts near 1.8 us and reaches the right

@@ -28,6 +28,18 @@ std::unique_ptr<Model> model_from_text(const std::string& toml, bool dynamics,
   return Model::build(scene, plugins(), ModelNeeds{dynamics});
 }
 
+InProcessRun run_in_process(const std::string& toml, const std::vector<std::string>& overrides, int threads) {
+  InProcessRun r;
+  r.scene = std::make_unique<Scene>(scene_from_text(toml, overrides));
+  RunOptions o;
+  o.quiet = true;
+  o.write_outputs = false;
+  o.threads = threads;
+  r.sim = std::make_unique<Simulation>(*r.scene, plugins(), o);
+  r.code = r.sim->run();
+  return r;
+}
+
 ScratchDir::ScratchDir(const std::string& name) {
   path_ = std::filesystem::temp_directory_path() / ("pdsim-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(path_);

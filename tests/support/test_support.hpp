@@ -8,6 +8,7 @@
 
 #include "pdsim/model/model.hpp"
 #include "pdsim/plugin/registry.hpp"
+#include "pdsim/run/simulation.hpp"
 #include "pdsim/scene/scene.hpp"
 
 namespace pdsim::test {
@@ -19,6 +20,20 @@ Scene scene_from_text(const std::string& toml, const std::vector<std::string>& o
 // Model of a scene (dynamics: velocities allocated).
 std::unique_ptr<Model> model_from_text(const std::string& toml, bool dynamics = false,
                                        const std::vector<std::string>& overrides = {});
+// A scene run to its end in this process, writing no outputs: the scene
+// (which the simulation refers to), the finished simulation with its model
+// and summary, and its exit code.
+struct InProcessRun {
+  std::unique_ptr<Scene> scene;
+  std::unique_ptr<Simulation> sim;
+  int code = -1;
+  const Model& model() const { return sim->model(); }
+  const RunSummary& summary() const { return sim->summary(); }
+  const CrackSummary& crack() const { return sim->summary().crack; }
+};
+// threads 0: OpenMP's default.
+InProcessRun run_in_process(const std::string& toml, const std::vector<std::string>& overrides = {},
+                            int threads = 0);
 // A fresh empty directory under the build tree, removed at exit of the test.
 class ScratchDir {
  public:

@@ -9,7 +9,8 @@
 # the fuzzer for SECONDS and prints the executions and the findings.  Exit
 # status 0 when there is no finding, 1 otherwise; a finding's input is kept
 # under build-fuzz/fuzz/findings/ (reproduce: build-fuzz/bin/pdsim_scene_fuzzer FILE).
-# PDSIM_FUZZ_BUILD overrides the build directory.
+# PDSIM_FUZZ_BUILD overrides the build directory; FUZZ_SEED (default 1) fixes
+# the mutation sequence, so that a CI run is repeatable (FUZZ_SEED=0: random).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -61,7 +62,7 @@ DICT
 echo "fuzz: $(ls "$work/seeds" | wc -l) seed scenes, $(wc -l <"$work/scene.dict") dictionary entries, ${seconds} s"
 set +e
 ASAN_OPTIONS="detect_leaks=0:${ASAN_OPTIONS:-}" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  "$build/bin/pdsim_scene_fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+  "$build/bin/pdsim_scene_fuzzer" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
   -print_final_stats=1 -dict="$work/scene.dict" -artifact_prefix="$work/findings/" \
   "$work/corpus" "$work/seeds" >"$work/log.txt" 2>&1
 status=$?

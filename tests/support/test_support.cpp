@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "pdsim/study/runner.hpp"  // shell_word
+
 namespace pdsim::test {
 
 const Registry& plugins() {
@@ -51,27 +53,12 @@ ScratchDir::~ScratchDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
-namespace {
-std::string quote(const std::string& s) {
-  std::string out(1, '\'');
-  for (char c : s) {
-    if (c == '\'') {
-      out.append("'\\''");
-    } else {
-      out.push_back(c);
-    }
-  }
-  out.push_back('\'');
-  return out;
-}
-}  // namespace
-
 CommandResult run_pdsim(const std::vector<std::string>& args, const std::string& env) {
   std::string cmd = env.empty() ? "" : env + " ";
-  cmd += quote(PDSIM_BINARY);
+  cmd += shell_word(PDSIM_BINARY);
   for (const auto& a : args) {
     cmd.push_back(' ');
-    cmd.append(quote(a));
+    cmd.append(shell_word(a));
   }
   cmd += " 2>&1";
   CommandResult r;

@@ -51,10 +51,7 @@ struct ForcePass {
           ay_[i] += t * b.yy;
         }
         if (any) {
-          for (int i = first; i < last; ++i) {
-            const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-            over[i] = bond_on<Deep, Bits>(tag, on, c.cb[i], i) && b.ext > c.ecrit[i];
-          }
+          flag_broken<Deep, Bits>(tag, on, c, xx, xy, len, uxk, uyk, uxj, uyj, over, first, last);
           return true;
         }
       } else {

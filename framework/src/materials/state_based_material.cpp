@@ -110,10 +110,7 @@ struct ForcePass {
           ay_[i] += live ? t * b.yy : 0.0;
         }
         if (any) {
-          for (int i = first; i < last; ++i) {
-            const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-            over[i] = bond_on<Deep, Bits>(tag, on, k.cb[i], i) && b.ext > k.ecrit[i];
-          }
+          flag_broken<Deep, Bits>(tag, on, k, xx, xy, len, uxk, uyk, uxj, uyj, over, first, last);
           return true;
         }
       } else {

@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "pdsim/scene/toml_text.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {
@@ -20,27 +21,10 @@ std::vector<std::string> split_key(const std::string& key) {
   return parts;
 }
 
-bool valid_segment(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  }
-  return true;
-}
-
 SourcePos override_pos(const Override& o) {
   SourcePos p;
   p.file = "--set '" + o.text + "'";
   return p;
-}
-
-std::string toml_string_literal(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 // Parses the override's value into a one-key table {v = VALUE} whose node
@@ -59,7 +43,7 @@ bool parse_value(const Override& o, toml::table& holder, Diagnostics& diag) {
   }
   // A bare word: take it as a string (material.type=bb_cubic).
   try {
-    holder = toml::parse("v = " + toml_string_literal(o.value), source);
+    holder = toml::parse("v = " + quote_toml_string(o.value), source);
     return true;
   } catch (const toml::parse_error& e) {
     diag.error(override_pos(o), "value '" + o.value + "' of '" + o.key + "' could not be read: " +
@@ -157,7 +141,7 @@ bool parse_override(const std::string& text, Override& out, Diagnostics& diag) {
   trim(out.key);
   trim(out.value);
   for (const auto& seg : split_key(out.key)) {
-    if (!valid_segment(seg)) {
+    if (!is_bare_key(seg)) {
       diag.error(pos, "'" + out.key + "' is not a dotted key (letters, digits, '_' and '-' between dots)");
       return false;
     }

@@ -8,25 +8,10 @@
 #include "pdsim/scene/overrides.hpp"
 #include "pdsim/scene/scene_checks.hpp"
 #include "pdsim/scene/scene_schema.hpp"
+#include "pdsim/scene/toml_text.hpp"
 #include "pdsim/scene/validate.hpp"
 
 namespace pdsim {
-
-namespace {
-
-toml::table parse_text(const std::string& text, const std::string& name) {
-  try {
-    return toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    SourcePos p;
-    p.file = name;
-    p.line = static_cast<int>(e.source().begin.line);
-    p.column = static_cast<int>(e.source().begin.column);
-    throw InputError(p.str() + ": TOML syntax error: " + std::string(e.description()));
-  }
-}
-
-}  // namespace
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides, const Registry& registry) {
   std::ifstream in(path, std::ios::binary);
@@ -41,7 +26,7 @@ Scene load_scene_text(const std::string& text, const std::string& name, const st
                       const Registry& registry) {
   Scene scene;
   scene.file_ = name;
-  scene.parsed_ = parse_text(text, name);
+  scene.parsed_ = parse_toml_text(text, name);
 
   Diagnostics diag;
   std::vector<Override> parsed_overrides;

@@ -2,7 +2,6 @@
 // into runs.
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,6 +10,7 @@
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/scene/overrides.hpp"
+#include "pdsim/scene/toml_text.hpp"
 #include "pdsim/study/study.hpp"
 #include "pdsim/util/format.hpp"
 
@@ -57,41 +57,10 @@ bool is_compare_metric(const std::string& column) {
 
 namespace {
 
-std::string quote_string(const std::string& s) {
-  std::string out = "\"";
-  for (unsigned char c : s) {
-    switch (c) {
-      case '"': out.append("\\\""); break;
-      case '\\': out.append("\\\\"); break;
-      case '\n': out.append("\\n"); break;
-      case '\t': out.append("\\t"); break;
-      case '\r': out.append("\\r"); break;
-      default:
-        if (c < 0x20 || c == 0x7f) {
-          char buf[8];
-          std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-          out.append(buf);
-        } else {
-          out.push_back(static_cast<char>(c));
-        }
-    }
-  }
-  out.push_back('"');
-  return out;
-}
-
-bool bare_key(const std::string& k) {
-  if (k.empty()) return false;
-  for (char c : k) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string toml_literal(const toml::node& n) {
-  if (const auto* s = n.as_string()) return quote_string(s->get());
+  if (const auto* s = n.as_string()) return quote_toml_string(s->get());
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
   if (const auto* f = n.as_floating_point()) return format_real(f->get());
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
@@ -111,7 +80,7 @@ std::string toml_literal(const toml::node& n) {
       out.append(first ? " " : ", ");
       first = false;
       const std::string key(k.str());
-      out.append(bare_key(key) ? key : quote_string(key)).append(" = ").append(toml_literal(v));
+      out.append(is_bare_key(key) ? key : quote_toml_string(key)).append(" = ").append(toml_literal(v));
     }
     out.append(first ? "}" : " }");
     return out;
@@ -254,7 +223,7 @@ class Parser {
     while (true) {
       const std::size_t dot = key.find('.', start);
       const std::string seg = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-      if (!bare_key(seg)) {
+      if (!is_bare_key(seg)) {
         std::string msg = "key '";
         msg.append(dotted(path, key)).append("': '").append(key).append(
             "' is not a dotted scene key (letters, digits, '_' and '-' between dots)");
@@ -477,18 +446,6 @@ class Parser {
   Diagnostics& diag_;
 };
 
-toml::table parse_text(const std::string& text, const std::string& name) {
-  try {
-    return toml::parse(std::string_view(text), std::string_view(name));
-  } catch (const toml::parse_error& e) {
-    SourcePos p;
-    p.file = name;
-    p.line = static_cast<int>(e.source().begin.line);
-    p.column = static_cast<int>(e.source().begin.column);
-    throw InputError(p.str() + ": TOML syntax error: " + std::string(e.description()));
-  }
-}
-
 
 // The name of a case: its own, or else its keys' values, then the values
 // of its swept keys.
@@ -528,7 +485,7 @@ Study load_study(const std::string& path, const std::vector<std::string>& overri
 }
 
 Study load_study_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
-  const toml::table root = parse_text(text, name);
+  const toml::table root = parse_toml_text(text, name);
   Diagnostics diag;
   Parser p(name, diag);
   Study st;

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "pdsim/kernels/bond_math.hpp"
 #include "pdsim/kernels/segment_access.hpp"
 
 namespace pdsim::kernels {
@@ -126,6 +127,20 @@ inline bool bond_on(Tag, const unsigned char* on, double cb, int i) {
     return true;
   } else {
     return cb != 0.0;
+  }
+}
+
+// The rare second loop of a fused damage test: 0/1 flags in over[first,
+// last) for the bonds that are on and stretched beyond their critical
+// extension.  The same arithmetic as the force loop (-ffp-contract=off), so
+// it finds exactly the bonds that loop left out.
+template <bool Deep, bool Bits, class Tag>
+inline void flag_broken(Tag tag, const unsigned char* on, const OffsetCoefs<Deep>& c, double xx, double xy, double len,
+                        const double* uxk, const double* uyk, const double* uxj, const double* uyj, unsigned char* over,
+                        int first, int last) {
+  for (int i = first; i < last; ++i) {
+    const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
+    over[i] = bond_on<Deep, Bits>(tag, on, c.cb[i], i) && b.ext > c.ecrit[i];
   }
 }
 

@@ -3,6 +3,7 @@
 // compare.json, gnuplot plots and contact sheets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkImageData.h>
@@ -194,6 +195,7 @@ TEST(StudyResults, ContactSheetPlacesEachPictureInItsCell) {
   layout.columns = 3;
   layout.column_labels = {"a", "b", "c"};
   layout.cells = {{"red", dir / "red.png"}, {"missing", dir / "nosuch.png"}, {"blue", dir / "blue.png"}};
+  layout.cell_width = 320;
   EXPECT_EQ(write_contact_sheet(dir / "sheet.png", layout), 2);
 
   vtkNew<vtkPNGReader> reader;
@@ -224,6 +226,69 @@ TEST(StudyResults, ContactSheetPlacesEachPictureInItsCell) {
   EXPECT_EQ(blues, 200 * 100);
   EXPECT_LT(red_max_x, dims[0] / 3);
   EXPECT_GT(blue_min_x, 2 * dims[0] / 3 - 20);
+}
+
+// A run's damage.png is about 1050 pixels wide with 14-16 point text; at
+// the old fixed 320-pixel thumbnails that text shrank to 5 points.  The
+// sheet now keeps at least 0.6 of the picture (text of 8 points and more)
+// and sizes its own labels to the thumbnail.
+TEST(StudyResults, ContactSheetKeepsPictureTextLegible) {
+  EXPECT_GE(sheet_cell_width(3, 1050), 0.6 * 1050 - 1);
+  EXPECT_EQ(sheet_cell_width(3, 200), 320);               // small pictures: the floor
+  EXPECT_LE(6 * sheet_cell_width(6, 1050), 3600);         // wide studies stay on one screen
+  EXPECT_GT(sheet_label_size(630), sheet_label_size(320));
+
+  ScratchDir dir("study-sheet-legible");
+  RgbImage red(1000, 500, {220, 0, 0});
+  red.save_png(dir / "red.png");
+  SheetLayout layout;
+  layout.title = "legible";
+  layout.columns = 3;
+  layout.cells = {{"#1 type=osb_cubic, grain_boundary_coefficient=0.5", dir / "red.png"}};
+  EXPECT_EQ(write_contact_sheet(dir / "sheet.png", layout), 1);
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName((dir / "sheet.png").c_str());
+  reader->Update();
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  long reds = 0;
+  for (int y = 0; y < dims[1]; ++y) {
+    for (int x = 0; x < dims[0]; ++x) {
+      const auto* p = static_cast<unsigned char*>(reader->GetOutput()->GetScalarPointer(x, y, 0));
+      if (p[0] > 200 && p[1] < 30 && p[2] < 30) ++reds;
+    }
+  }
+  // The thumbnail keeps at least 0.6 of each side (the cell's grey frame
+  // covers its outermost pixels).
+  EXPECT_GE(reds, static_cast<long>(0.6 * 1000 - 2) * static_cast<long>(0.6 * 500 - 2));
+}
+
+TEST(StudyResults, SheetLabelsWrapInsteadOfLosingTheirEnd) {
+  const std::string label = "#12 type=osb_cubic, grain_boundary_coefficient=0.5, seed=7";
+  const int width = 200, size = 14;
+  const auto lines = wrap_label(label, width, size);
+  ASSERT_GE(lines.size(), 2u);
+  std::string joined;
+  for (const auto& l : lines) {
+    EXPECT_LE(RgbImage::text_width(l, size), width) << l;
+    joined += l;
+  }
+  // Nothing lost but the spaces the breaks took.
+  auto no_spaces = [](std::string s) {
+    s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
+    return s;
+  };
+  EXPECT_EQ(no_spaces(joined), no_spaces(label));
+  std::size_t at = 0;
+  for (std::size_t l = 0; l + 1 < lines.size(); ++l) {  // every break after a separator
+    at = label.find(lines[l], at) + lines[l].size();
+    const bool after_separator = std::string("_,=").find(lines[l].back()) != std::string::npos || label[at] == ' ';
+    EXPECT_TRUE(after_separator) << lines[l];
+  }
+  // Beyond max_lines the last line is cut, visibly.
+  const auto one = wrap_label(label, width, size, 1);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].substr(one[0].size() - 3), "...");
 }
 
 }  // namespace

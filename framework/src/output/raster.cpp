@@ -83,13 +83,30 @@ void RgbImage::frame_rect(int x0, int y0, int x1, int y1, Rgb c) {
   fill_rect(x1 - 1, y0, x1, y1, c);
 }
 
-void RgbImage::text(int x, int y, const std::string& s, int size, Rgb c, int h_align, int v_align) {
-  if (s.empty()) return;
-  vtkNew<vtkTextProperty> prop;
+namespace {
+void set_font(vtkTextProperty* prop, int size, Rgb c) {
   prop->SetFontSize(size);
   prop->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
   prop->SetBackgroundOpacity(0.0);
   prop->SetFontFamilyToArial();
+}
+}  // namespace
+
+int RgbImage::text_width(const std::string& s, int size) {
+  if (s.empty()) return 0;
+  vtkNew<vtkTextProperty> prop;
+  set_font(prop, size, {0, 0, 0});
+  int bbox[4] = {0, 0, 0, 0};
+  if (!vtkFreeTypeTools::GetInstance()->GetBoundingBox(prop, vtkStdString(s), 72, bbox)) {
+    return static_cast<int>(0.6 * size * static_cast<double>(s.size()));
+  }
+  return bbox[1] - bbox[0] + 1;
+}
+
+void RgbImage::text(int x, int y, const std::string& s, int size, Rgb c, int h_align, int v_align) {
+  if (s.empty()) return;
+  vtkNew<vtkTextProperty> prop;
+  set_font(prop, size, c);
   vtkNew<vtkImageData> glyphs;
   int dims[2] = {0, 0};
   if (!vtkFreeTypeTools::GetInstance()->RenderString(prop, vtkStdString(s), 72, glyphs, dims)) return;

@@ -83,32 +83,88 @@ void place(RgbImage& sheet, const Picture& pic, int x0, int y0, double s) {
   }
 }
 
-// `s` cut to about `width` pixels of text of `size` points.
-std::string fit(const std::string& s, int width, int size) {
-  const std::size_t max_chars = static_cast<std::size_t>(std::max(4.0, width / (0.56 * size)));
-  if (s.size() <= max_chars) return s;
-  return s.substr(0, max_chars - 3) + "...";
-}
+// Distance between the baselines of wrapped label lines.
+int line_height(int size) { return static_cast<int>(std::lround(1.3 * size)); }
 
 }  // namespace
 
+int sheet_cell_width(int columns, int picture_width) {
+  const int want = static_cast<int>(std::lround(0.6 * picture_width));
+  const int fit = 3600 / std::max(1, columns);
+  return std::max(320, std::min({720, want, fit}));
+}
+
+int sheet_label_size(int cell_width) { return std::clamp(cell_width / 28, 12, 22); }
+
+std::vector<std::string> wrap_label(const std::string& label, int width, int size, int max_lines) {
+  std::vector<std::string> lines;
+  std::string rest = label;
+  auto fits = [&](const std::string& s) { return RgbImage::text_width(s, size) <= width; };
+  while (!rest.empty()) {
+    if (fits(rest)) {
+      lines.push_back(rest);
+      break;
+    }
+    if (static_cast<int>(lines.size()) + 1 >= max_lines) {  // the last line: cut
+      std::string cut = rest;
+      while (cut.size() > 1 && !fits(cut + "...")) cut.pop_back();
+      lines.push_back(cut + "...");
+      break;
+    }
+    // The longest head that fits, ending at a break character if one fits.
+    std::size_t n = 1;
+    while (n < rest.size() && fits(rest.substr(0, n + 1))) ++n;
+    std::size_t brk = std::string::npos;
+    for (std::size_t k = n; k > 0; --k) {
+      const char c = rest[k - 1];
+      if (c == ' ' || c == '_' || c == ',' || c == '=') {
+        brk = k;
+        break;
+      }
+    }
+    const std::size_t take = brk != std::string::npos ? brk : n;
+    std::string head = rest.substr(0, take);
+    if (!head.empty() && head.back() == ' ') head.pop_back();
+    lines.push_back(head);
+    rest = rest.substr(take);
+    if (!rest.empty() && rest.front() == ' ') rest.erase(0, 1);
+  }
+  return lines;
+}
+
 int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
   const int rows = std::max(1, layout.rows), cols = std::max(1, layout.columns);
-  const int cell_w = std::max(64, layout.cell_width);
   std::vector<Picture> pics(layout.cells.size());
   std::vector<bool> ok(layout.cells.size(), false);
   double aspect = 0.0;  // height / width of the tallest picture
+  int widest = 0;
   for (std::size_t i = 0; i < layout.cells.size(); ++i) {
     ok[i] = read_png(layout.cells[i].image, pics[i]);
-    if (ok[i]) aspect = std::max(aspect, static_cast<double>(pics[i].h) / pics[i].w);
+    if (ok[i]) {
+      aspect = std::max(aspect, static_cast<double>(pics[i].h) / pics[i].w);
+      widest = std::max(widest, pics[i].w);
+    }
   }
   if (aspect <= 0.0) aspect = 0.75;
+  const int cell_w = layout.cell_width > 0 ? std::max(64, layout.cell_width) : sheet_cell_width(cols, widest);
   const int cell_h = static_cast<int>(std::clamp(aspect, 0.3, 1.6) * cell_w);
 
-  const int margin = 16, gap = 14, label_h = 22, title_h = 34;
-  const int subtitle_h = layout.row_heading.empty() && layout.column_heading.empty() ? 0 : 22;
-  const int header_h = layout.column_labels.empty() ? 0 : 26;
-  const int gutter = layout.row_labels.empty() ? 0 : 170;
+  // Text sized to the thumbnails; labels wrap rather than lose their end.
+  const int label_size = sheet_label_size(cell_w), header_size = label_size + 2, title_size = label_size + 6;
+  std::vector<std::vector<std::string>> cell_lines(layout.cells.size());
+  int label_lines = 1;
+  for (std::size_t i = 0; i < layout.cells.size(); ++i) {
+    cell_lines[i] = wrap_label(layout.cells[i].label, cell_w, label_size);
+    label_lines = std::max(label_lines, static_cast<int>(cell_lines[i].size()));
+  }
+  int gutter = 0;
+  for (const auto& r : layout.row_labels) {
+    gutter = std::max(gutter, std::min(RgbImage::text_width(r, header_size), cell_w) + 16);
+  }
+  const int margin = 16, gap = 14, label_h = label_lines * line_height(label_size) + 6;
+  const int title_h = line_height(title_size) + 12;
+  const int subtitle_h = layout.row_heading.empty() && layout.column_heading.empty() ? 0 : line_height(header_size) + 4;
+  const int header_h = layout.column_labels.empty() ? 0 : line_height(header_size) + 6;
   const int width = 2 * margin + gutter + cols * (cell_w + gap) - gap;
   const int height = 2 * margin + title_h + subtitle_h + header_h + rows * (label_h + cell_h + gap) - gap;
   RgbImage sheet(width, height);
@@ -117,7 +173,8 @@ int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
   auto flip = [&](int y_top) { return height - 1 - y_top; };
 
   int y = margin;
-  sheet.text(width / 2, flip(y + title_h / 2), fit(layout.title, width - 2 * margin, 17), 17, black, 1, 1);
+  sheet.text(width / 2, flip(y + title_h / 2), wrap_label(layout.title, width - 2 * margin, title_size, 1)[0],
+             title_size, black, 1, 1);
   y += title_h;
   if (subtitle_h > 0) {
     std::string sub;
@@ -126,15 +183,16 @@ int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
       if (!sub.empty()) sub.append("    ");
       sub.append("columns: ").append(layout.column_heading);
     }
-    sheet.text(width / 2, flip(y + subtitle_h / 2), fit(sub, width - 2 * margin, 13), 13, dark, 1, 1);
+    sheet.text(width / 2, flip(y + subtitle_h / 2), wrap_label(sub, width - 2 * margin, header_size, 1)[0],
+               header_size, dark, 1, 1);
     y += subtitle_h;
   }
   const int x_cells = margin + gutter;
   if (header_h > 0) {
     for (int c = 0; c < cols && c < static_cast<int>(layout.column_labels.size()); ++c) {
       const int cx = x_cells + c * (cell_w + gap) + cell_w / 2;
-      sheet.text(cx, flip(y + header_h / 2), fit(layout.column_labels[static_cast<std::size_t>(c)], cell_w, 14), 14,
-                 black, 1, 1);
+      sheet.text(cx, flip(y + header_h / 2), wrap_label(layout.column_labels[static_cast<std::size_t>(c)], cell_w,
+                 header_size, 1)[0], header_size, black, 1, 1);
     }
     y += header_h;
   }
@@ -143,7 +201,8 @@ int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
     const int top = y + r * (label_h + cell_h + gap);
     if (gutter > 0 && r < static_cast<int>(layout.row_labels.size())) {
       sheet.text(margin, flip(top + label_h + cell_h / 2),
-                 fit(layout.row_labels[static_cast<std::size_t>(r)], gutter - 8, 14), 14, black, 0, 1);
+                 wrap_label(layout.row_labels[static_cast<std::size_t>(r)], gutter - 16, header_size, 1)[0],
+                 header_size, black, 0, 1);
     }
     for (int c = 0; c < cols; ++c) {
       const std::size_t i = static_cast<std::size_t>(r) * cols + c;
@@ -152,7 +211,12 @@ int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
       if (i >= layout.cells.size()) continue;
       const SheetCell& cell = layout.cells[i];
       if (cell.label.empty() && cell.image.empty()) continue;  // no case in this cell
-      sheet.text(left + cell_w / 2, flip(top + label_h / 2), fit(cell.label, cell_w, 12), 12, black, 1, 1);
+      const auto& lines = cell_lines[i];
+      const int lh = line_height(label_size);
+      const int first = top + (label_h - static_cast<int>(lines.size()) * lh) / 2 + lh / 2;
+      for (std::size_t l = 0; l < lines.size(); ++l) {
+        sheet.text(left + cell_w / 2, flip(first + static_cast<int>(l) * lh), lines[l], label_size, black, 1, 1);
+      }
       if (ok[i]) {
         const Picture& p = pics[i];
         const double s = std::min({1.0, static_cast<double>(cell_w) / p.w, static_cast<double>(cell_h) / p.h});
@@ -163,7 +227,7 @@ int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
         ++placed;
       } else {
         sheet.fill_rect(left, flip(box_bottom - 1), left + cell_w, flip(box_top) + 1, light);
-        sheet.text(left + cell_w / 2, flip(box_top + cell_h / 2), "no picture", 13, dark, 1, 1);
+        sheet.text(left + cell_w / 2, flip(box_top + cell_h / 2), "no picture", label_size, dark, 1, 1);
       }
       sheet.frame_rect(left, flip(box_bottom - 1), left + cell_w, flip(box_top) + 1, grey);
     }

@@ -192,7 +192,17 @@ std::string write_sheet(const Study& study, const StudyOutcome& outcome, std::ve
                                  [&](const CaseResult& r) { return r.index == c.index; });
     if (it == outcome.results.end()) return label + " (not run)";
     if (it->status != "completed") return label + " " + it->status;
-    return label + " " + c.name;
+    if (c.values.empty()) return label + " " + c.name;
+    // "key=value, key=value" with the keys' last parts: breaks where a
+    // sheet wraps it, unlike the folder name's underscores.
+    std::string text = c.group.empty() ? "" : c.group + ": ";
+    for (std::size_t k = 0; k < c.values.size(); ++k) {
+      const std::string& key = c.values[k].first;
+      if (k > 0) text += ", ";
+      text += key.substr(key.rfind('.') == std::string::npos ? 0 : key.rfind('.') + 1) + "=" +
+              value_cell(c.values[k].second);
+    }
+    return label + " " + text;
   };
   auto cell_of = [&](const StudyCase& c) {
     return SheetCell{label_of(c), outcome.dir / c.folder / image};

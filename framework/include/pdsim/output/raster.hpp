@@ -28,6 +28,8 @@ class RgbImage {
   void frame_rect(int x0, int y0, int x1, int y1, Rgb c);
   // Text with its anchor: h = 0 left, 1 centre, 2 right; v = 0 bottom, 1 middle.
   void text(int x, int y, const std::string& s, int size, Rgb c, int h_align = 0, int v_align = 0);
+  // Width in pixels of `s` drawn at `size` by text() (0 for an empty string).
+  static int text_width(const std::string& s, int size);
   void save_png(const std::filesystem::path& path) const;  // atomically; throws OutputError
 
  private:

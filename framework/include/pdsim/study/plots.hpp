@@ -47,9 +47,22 @@ struct SheetLayout {
   std::vector<std::string> row_labels, column_labels;  // empty, or one per row / column
   std::string row_heading, column_heading;             // the keys the labels are values of
   std::vector<SheetCell> cells;                        // row-major, rows * columns (missing cells stay empty)
-  int cell_width = 320;                                // pixels of each picture
+  int cell_width = 0;  // pixels of each thumbnail; 0: from the pictures (sheet_cell_width)
 };
 // Returns how many pictures it placed.  Throws OutputError.
 int write_contact_sheet(const std::filesystem::path& path, const SheetLayout& layout);
+
+// The thumbnail width for `columns` pictures at most `picture_width` wide:
+// at least 0.6 of the picture, so that the text drawn inside it (titles,
+// colour-bar numbers) stays legible, unless the sheet would pass 3600
+// pixels; never below 320.
+int sheet_cell_width(int columns, int picture_width);
+// Text of the sheet is sized to the thumbnail: labels in points for a
+// thumbnail `cell_width` pixels wide.
+int sheet_label_size(int cell_width);
+// `label` broken into lines of at most `width` pixels at `size`, after a
+// space, '_', ',' or '=' where it can, at most `max_lines` lines (the last
+// one cut with "..." only when even that is not enough).
+std::vector<std::string> wrap_label(const std::string& label, int width, int size, int max_lines = 3);
 
 }  // namespace pdsim

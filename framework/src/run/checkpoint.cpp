@@ -17,6 +17,7 @@
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
+#include "pdsim/run/boundary_conditions.hpp"
 #include "pdsim/run/crack_tracker.hpp"
 #include "pdsim/run/simulation.hpp"
 #include "pdsim/scene/scene.hpp"
@@ -141,8 +142,8 @@ void Simulation::write_checkpoint(long step, double t) {
     put(os, b.work);
     put(os, b.last_power);
   }
-  put(os, prev_power_time_);
-  put(os, power_started_);
+  put(os, boundaries_->last_time());
+  put(os, boundaries_->started());
   put(os, m.force_evaluations());
   const std::size_t rows = energy_rows_.size();
   put(os, rows);
@@ -267,8 +268,7 @@ bool Simulation::load_checkpoint() {
       m.boundaries[i].work = works[i].first;
       m.boundaries[i].last_power = works[i].second;
     }
-    prev_power_time_ = prev_time;
-    power_started_ = started;
+    boundaries_->restore(prev_time, started);
     energy_rows_ = std::move(energy);
     output_->series().restore(std::move(frames));
     std::istringstream is(integ, std::ios::binary);

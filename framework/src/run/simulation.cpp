@@ -11,10 +11,12 @@
 #include "pdsim/output/atomic_file.hpp"
 #include "pdsim/output/run_directory.hpp"
 #include "pdsim/plugin/registry.hpp"
+#include "pdsim/run/boundary_conditions.hpp"
 #include "pdsim/run/crack_tracker.hpp"
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/output_writer.hpp"
 #include "pdsim/run/progress.hpp"
+#include "pdsim/run/stable_step.hpp"
 #include "pdsim/scene/scene.hpp"
 #include "pdsim/util/format.hpp"
 
@@ -60,6 +62,7 @@ void Simulation::setup() {
                                                     : RunDirectoryMode::Fresh);
   }
   model_ = Model::build(scene_, registry_, ModelNeeds{!integrator_->is_static()});
+  boundaries_ = std::make_unique<BoundaryConditions>(*model_);
 
   std::string stem = std::filesystem::path(scene_.file()).stem().string();
   if (stem.empty()) stem = "scene";
@@ -240,49 +243,9 @@ void Simulation::finish_summary() {
 
 bool Simulation::interrupted() const { return interrupt_signal() != 0; }
 
-void Simulation::apply_boundary_conditions(double t) {
-  Model& m = *model_;
-  Fields& f = m.fields;
-  const double dx = m.grid.dx();
-  if (!f.bx.empty()) {
-    for (const auto& b : m.boundaries) {
-      if (b.type != BoundaryType::Traction) continue;
-      for (auto c : b.cells) f.bx[c] = f.by[c] = 0.0;
-    }
-  }
-  for (const auto& b : m.boundaries) {
-    switch (b.type) {
-      case BoundaryType::Fixed:
-        for (auto c : b.cells) {
-          if (b.constrain_x) f.ux[c] = 0.0;
-          if (b.constrain_y) f.uy[c] = 0.0;
-        }
-        break;
-      case BoundaryType::Velocity: {
-        const double s = b.ramp_scale(t), d = b.ramp_integral(t);
-        for (auto c : b.cells) {
-          if (b.constrain_x) {
-            f.ux[c] = b.velocity.x * d;
-            if (!f.vx.empty()) f.vx[c] = b.velocity.x * s;
-          }
-          if (b.constrain_y) {
-            f.uy[c] = b.velocity.y * d;
-            if (!f.vy.empty()) f.vy[c] = b.velocity.y * s;
-          }
-        }
-        break;
-      }
-      case BoundaryType::Traction: {
-        const double s = b.ramp_scale(t) / dx;  // body force traction / dx (theory.md §8)
-        for (auto c : b.cells) {
-          f.bx[c] += s * b.traction.x;
-          f.by[c] += s * b.traction.y;
-        }
-        break;
-      }
-    }
-  }
-}
+void Simulation::apply_boundary_conditions(double t) { boundaries_->apply(t); }
+
+StableStep Simulation::stable_step() { return estimate_stable_step(*model_); }
 
 void Simulation::check_finite(long step, double t) const {
   const Model& m = *model_;
@@ -331,40 +294,13 @@ void Simulation::begin_dynamics(long steps, double dt, const StableStep& stable)
   progress_ = std::make_unique<Progress>("steps", steps, !options_.quiet);
 }
 
-double Simulation::boundary_power(const BoundaryGroup& b) const {
-  const Model& m = *model_;
-  const Fields& f = m.fields;
-  const double V = m.cell_volume();
-  double p = 0.0;
-  if (b.type == BoundaryType::Traction) {
-    const double s = b.ramp_scale(summary_.time) / m.grid.dx();
-    for (auto c : b.cells) p += V * s * (b.traction.x * f.vx[c] + b.traction.y * f.vy[c]);
-  } else if (b.type == BoundaryType::Velocity) {
-    // The driven layers do work through their reaction forces: the agent
-    // holding them applies -f V.
-    const double s = b.ramp_scale(summary_.time);
-    for (auto c : b.cells) {
-      if (b.constrain_x) p -= V * f.fx[c] * b.velocity.x * s;
-      if (b.constrain_y) p -= V * f.fy[c] * b.velocity.y * s;
-    }
-  }
-  return p;
-}
-
 bool Simulation::end_of_step(long step, double t) {
   Model& m = *model_;
   summary_.time = t;
   check_finite(step, t);
   current_step_ = step;
   stepped_ = true;
-  // External work, trapezoidal in time.
-  for (auto& b : m.boundaries) {
-    const double p = boundary_power(b);
-    if (power_started_) b.work += 0.5 * (b.last_power + p) * (t - prev_power_time_);
-    b.last_power = p;
-  }
-  prev_power_time_ = t;
-  power_started_ = true;
+  boundaries_->accumulate_work(t);  // external work, trapezoidal in time
 
   const bool last = step >= steps_;
   if (crack_) crack_->watch(m, t);

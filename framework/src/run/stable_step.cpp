@@ -3,17 +3,16 @@
 // Lanczos on the linearised operator gives lambda_max itself (Ritz values
 // approach it from below, so a 2 % margin is added); Gershgorin's row-sum
 // bound is cheap and always safe, and serves as the fallback.
+#include "pdsim/run/stable_step.hpp"
+
 #include <cmath>
 #include <random>
 
 #include "pdsim/util/eigen.hpp"
 
-#include "pdsim/run/simulation.hpp"
-
 namespace pdsim {
 
-StableStep Simulation::stable_step() {
-  Model& m = *model_;
+StableStep estimate_stable_step(Model& m) {
   const double rho = m.density;
   StableStep out;
 

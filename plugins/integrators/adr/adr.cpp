@@ -12,8 +12,9 @@
 #include <ostream>
 
 #include "pdsim/core/errors.hpp"
-#include "pdsim/run/simulation.hpp"
-#include "pdsim/run/static_solver_keys.hpp"
+#include "pdsim/interfaces/integrator.hpp"
+#include "pdsim/interfaces/static_solver_keys.hpp"
+#include "pdsim/model/model.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {
@@ -25,8 +26,8 @@ class Adr final : public Integrator {
   bool is_static() const override { return true; }
   bool supports_damage() const override { return false; }
 
-  void run(Simulation& sim) override {
-    Model& m = sim.model();
+  void run(IntegratorHost& host) override {
+    Model& m = host.model();
     Fields& f = m.fields;
     const double tol = params_.real("tolerance");
     const long max_it = params_.integer("max_iterations");
@@ -37,7 +38,7 @@ class Adr final : public Integrator {
     std::vector<double> lambda(cells, 0.0);
     for (auto c : m.points) lambda[c] = 0.25 * std::max(bound[c], 1e-300);
 
-    sim.apply_boundary_conditions(0.0);
+    host.apply_boundary_conditions(0.0);
     const bool body = !f.bx.empty();
     double load2 = 0.0;
     for (auto c : m.points) {
@@ -62,7 +63,7 @@ class Adr final : public Integrator {
     // point and field), or sums of squares that overflow: never iterate on.
     auto check_residual = [&](long iteration, double value) {
       if (std::isfinite(value)) return;
-      sim.check_finite(iteration, 0.0);
+      host.check_finite(iteration, 0.0);
       throw NumericalError("numerical failure at iteration " + std::to_string(iteration) +
                            " of the static solver: the residual force norm is " + format_sig(value) +
                            " (the loads or stiffnesses overflow double precision)");
@@ -108,9 +109,9 @@ class Adr final : public Integrator {
       ++it;
       check_residual(it, residual);
       converged = residual < tol;
-      if (!sim.iteration(it, residual, tol)) break;
+      if (!host.iteration(it, residual, tol)) break;
     }
-    sim.end_statics(it, converged, residual);
+    host.end_statics(it, converged, residual);
   }
 
  private:

@@ -10,8 +10,9 @@
 #include <stdexcept>
 
 #include "pdsim/core/errors.hpp"
-#include "pdsim/run/simulation.hpp"
-#include "pdsim/run/static_solver_keys.hpp"
+#include "pdsim/interfaces/integrator.hpp"
+#include "pdsim/interfaces/static_solver_keys.hpp"
+#include "pdsim/model/model.hpp"
 #include "pdsim/util/eigen.hpp"
 
 namespace pdsim {
@@ -62,8 +63,8 @@ class CgOperator : public Eigen::EigenBase<CgOperator> {
   using StorageIndex = int;
   enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
 
-  CgOperator(Model& m, const DofMap& dofs, Simulation& sim, long max_iterations)
-      : m_(m), dofs_(dofs), sim_(sim), max_(max_iterations), ux_(m.grid.cells(), 0.0), uy_(m.grid.cells(), 0.0),
+  CgOperator(Model& m, const DofMap& dofs, IntegratorHost& host, long max_iterations)
+      : m_(m), dofs_(dofs), host_(host), max_(max_iterations), ux_(m.grid.cells(), 0.0), uy_(m.grid.cells(), 0.0),
         fx_(m.grid.cells(), 0.0), fy_(m.grid.cells(), 0.0) {}
 
   Eigen::Index rows() const { return dofs_.size(); }
@@ -81,7 +82,7 @@ class CgOperator : public Eigen::EigenBase<CgOperator> {
     if (!x.allFinite()) {
       Fields& f = m_.fields;
       for (Eigen::Index i = 0; i < dofs_.size(); ++i) (dofs_.component[i] ? f.uy : f.ux)[dofs_.cell[i]] = x(i);
-      sim_.check_finite(applications_, 0.0);
+      host_.check_finite(applications_, 0.0);
     }
     for (Eigen::Index i = 0; i < dofs_.size(); ++i) (dofs_.component[i] ? uy_ : ux_)[dofs_.cell[i]] = x(i);
     m_.linear_force(ux_.data(), uy_.data(), fx_.data(), fy_.data());
@@ -90,7 +91,7 @@ class CgOperator : public Eigen::EigenBase<CgOperator> {
     }
     // One application per iteration: progress and interruption hook here.
     ++applications_;
-    if (!sim_.iteration(applications_, residual_ ? *residual_ : std::nan(""), tolerance_)) throw Interrupted();
+    if (!host_.iteration(applications_, residual_ ? *residual_ : std::nan(""), tolerance_)) throw Interrupted();
   }
   long applications() const { return applications_; }
   // The relative residual the preconditioner last saw, for the progress line.
@@ -102,7 +103,7 @@ class CgOperator : public Eigen::EigenBase<CgOperator> {
  private:
   Model& m_;
   const DofMap& dofs_;
-  Simulation& sim_;
+  IntegratorHost& host_;
   long max_;
   mutable std::vector<double> ux_, uy_, fx_, fy_;
   mutable long applications_ = 0;
@@ -165,12 +166,12 @@ class CgStatic final : public Integrator {
   bool is_linear() const override { return true; }
   bool supports_damage() const override { return false; }
 
-  void run(Simulation& sim) override {
-    Model& m = sim.model();
+  void run(IntegratorHost& host) override {
+    Model& m = host.model();
     Fields& f = m.fields;
     const double tol = params_.real("tolerance");
     const long max_it = params_.integer("max_iterations");
-    sim.apply_boundary_conditions(0.0);
+    host.apply_boundary_conditions(0.0);
     const DofMap dofs(m);
 
     // Right-hand side: applied body forces, minus the effect of prescribed
@@ -200,7 +201,7 @@ class CgStatic final : public Integrator {
       inv(i) = 1.0 / d;
     }
 
-    CgOperator K(m, dofs, sim, max_it);
+    CgOperator K(m, dofs, host, max_it);
     Eigen::ConjugateGradient<CgOperator, Eigen::Lower | Eigen::Upper, JacobiPreconditioner> cg;
     K.report_residual(cg.preconditioner().residual(), tol);
     cg.setTolerance(tol);
@@ -220,8 +221,8 @@ class CgStatic final : public Integrator {
     }
     // Final nonlinear force, for the outputs and the finiteness check.
     m.internal_force(false);
-    sim.check_finite(static_cast<long>(cg.iterations()), 0.0);
-    sim.end_statics(static_cast<long>(cg.iterations()), !interrupted && cg.info() == Eigen::Success, cg.error());
+    host.check_finite(static_cast<long>(cg.iterations()), 0.0);
+    host.end_statics(static_cast<long>(cg.iterations()), !interrupted && cg.info() == Eigen::Success, cg.error());
   }
 
  private:

@@ -15,7 +15,8 @@
 
 #include "pdsim/core/diagnostics.hpp"
 #include "pdsim/core/errors.hpp"
-#include "pdsim/run/simulation.hpp"
+#include "pdsim/interfaces/integrator.hpp"
+#include "pdsim/model/model.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {
@@ -27,9 +28,9 @@ class VelocityVerlet final : public Integrator {
   bool is_static() const override { return false; }
   bool supports_damage() const override { return true; }
 
-  void run(Simulation& sim) override {
-    Model& m = sim.model();
-    const StableStep stable = sim.stable_step();
+  void run(IntegratorHost& host) override {
+    Model& m = host.model();
+    const StableStep stable = host.stable_step();
     const bool gershgorin = params_.string("stable_step") == "gershgorin";
     const double dt_stable = gershgorin ? stable.gershgorin : stable.value();
     double dt = dt_stable * params_.real("safety_factor");
@@ -50,19 +51,19 @@ class VelocityVerlet final : public Integrator {
     } else {
       steps = params_.integer("steps");
     }
-    sim.begin_dynamics(steps, dt, stable);
+    host.begin_dynamics(steps, dt, stable);
 
-    const bool damage = sim.damage_enabled();
+    const bool damage = host.damage_enabled();
     Fields& f = m.fields;
     const double half = 0.5 * dt / m.density;
     const bool body = !f.bx.empty();
-    const long first = sim.start_step();
+    const long first = host.start_step();
     if (first == 0) {
-      sim.apply_boundary_conditions(0.0);
+      host.apply_boundary_conditions(0.0);
       m.internal_force(damage);
-      if (!sim.end_of_step(0, 0.0)) return;
+      if (!host.end_of_step(0, 0.0)) return;
     } else {
-      sim.apply_boundary_conditions(first * dt);  // restores body forces; u, v, f come from the checkpoint
+      host.apply_boundary_conditions(first * dt);  // restores body forces; u, v, f come from the checkpoint
     }
     for (long n = first + 1; n <= steps; ++n) {
       for (auto c : m.points) {
@@ -77,14 +78,14 @@ class VelocityVerlet final : public Integrator {
         }
       }
       const double t = n * dt;
-      sim.apply_boundary_conditions(t);
+      host.apply_boundary_conditions(t);
       m.internal_force(damage);
       for (auto c : m.points) {
         const unsigned char fixed = m.constrained[c];
         if (!(fixed & kConstrainX)) f.vx[c] += half * (f.fx[c] + (body ? f.bx[c] : 0.0));
         if (!(fixed & kConstrainY)) f.vy[c] += half * (f.fy[c] + (body ? f.by[c] : 0.0));
       }
-      if (!sim.end_of_step(n, t)) return;
+      if (!host.end_of_step(n, t)) return;
     }
   }
 

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "pdsim/interfaces/integrator.hpp"
-#include "pdsim/run/simulation.hpp"
+#include "pdsim/model/model.hpp"
 
 namespace {
 
@@ -24,8 +24,8 @@ class FaultyIntegrator final : public pdsim::Integrator {
   bool is_static() const override { return false; }
   bool supports_damage() const override { return true; }
 
-  void run(pdsim::Simulation& sim) override {
-    pdsim::Model& m = sim.model();
+  void run(pdsim::IntegratorHost& host) override {
+    pdsim::Model& m = host.model();
     pdsim::Fields& f = m.fields;
     const long steps = params_.integer("steps");
     const long at = params_.integer("at_step");
@@ -33,25 +33,25 @@ class FaultyIntegrator final : public pdsim::Integrator {
     const auto point = static_cast<std::size_t>(params_.integer("point"));
     if (point >= m.points.size()) params_.fail("point", "there are only " + std::to_string(m.points.size()) + " points");
     const std::ptrdiff_t c = m.points[point];
-    const pdsim::StableStep stable = sim.stable_step();
+    const pdsim::StableStep stable = host.stable_step();
     const double dt = 0.1 * stable.value();
-    sim.begin_dynamics(steps, dt, stable);
-    for (long n = sim.start_step(); n <= steps; ++n) {
+    host.begin_dynamics(steps, dt, stable);
+    for (long n = host.start_step(); n <= steps; ++n) {
       if (n > 0) {
         for (auto p : m.points) {
           f.ux[p] += dt * f.vx[p];
           f.uy[p] += dt * f.vy[p];
         }
       }
-      sim.apply_boundary_conditions(n * dt);
-      m.internal_force(sim.damage_enabled());
+      host.apply_boundary_conditions(n * dt);
+      m.internal_force(host.damage_enabled());
       if (n == at) {
         if (fault == "throw") throw std::runtime_error("deliberate failure in step " + std::to_string(n));
         if (fault == "nan_displacement") f.ux[c] = std::numeric_limits<double>::quiet_NaN();
         if (fault == "inf_velocity") f.vy[c] = std::numeric_limits<double>::infinity();
         if (fault == "nan_force") f.fx[c] = std::numeric_limits<double>::quiet_NaN();
       }
-      if (!sim.end_of_step(n, n * dt)) return;
+      if (!host.end_of_step(n, n * dt)) return;
     }
   }
 

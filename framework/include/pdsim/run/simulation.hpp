@@ -1,7 +1,8 @@
 #pragma once
-// The run of one scene: owns the model and the outputs, and offers the
-// integrators the services every run needs (boundary conditions, stable
-// step, outputs, progress, finiteness checks, interruption, checkpoints).
+// The run of one scene: owns the model and the outputs, and is the
+// integrators' host (pdsim/interfaces/integrator.hpp): boundary conditions,
+// stable step, outputs, progress, finiteness checks, interruption,
+// checkpoints.
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -19,6 +20,7 @@ class Scene;
 class Registry;
 class Progress;
 class CrackTracker;
+class BoundaryConditions;
 
 struct RunOptions {
   std::string out_dir;       // empty: [output] directory
@@ -29,58 +31,39 @@ struct RunOptions {
   bool write_outputs = true;
 };
 
-struct StableStep {
-  double lanczos = 0.0;      // 2 / sqrt(lambda_max), lambda_max from Lanczos on M^-1 K
-  double gershgorin = 0.0;   // 2 / sqrt(max row bound / rho): always safe
-  double value() const { return lanczos > 0.0 ? lanczos : gershgorin; }
-};
-
-class Simulation {
+class Simulation final : public IntegratorHost {
  public:
   Simulation(const Scene& scene, const Registry& registry, RunOptions options);
-  ~Simulation();
+  ~Simulation() override;
 
   // Runs the integrator, writes the outputs, returns the exit code.
   int run();
 
-  // --- for integrators
-  Model& model() { return *model_; }
   const Scene& scene() const { return scene_; }
-  const Params& solver() const { return solver_; }
   RunSummary& summary() { return summary_; }
   // Rows of energy.csv recorded so far (dynamics).
   const std::vector<EnergyRow>& energy_rows() const { return energy_rows_; }
-  bool damage_enabled() const { return static_cast<bool>(model_->damage); }
-
-  // Prescribed displacements (u = v t for driven layers, 0 for fixed) and
-  // the traction body forces at time t.
-  void apply_boundary_conditions(double t);
-  // Stable step of the linearised operator (theory.md §7).
-  StableStep stable_step();
-
-  // Dynamics: call once before the loop, then after every step.  Returns
-  // false when the run must stop (interrupt).  Step 0 is the initial state.
-  void begin_dynamics(long steps, double dt, const StableStep& stable);
-  bool end_of_step(long step, double t);
-  // Statics: progress of the iteration, then the result.
-  bool iteration(long it, double residual, double tolerance);
-  void end_statics(long iterations, bool converged, double residual);
-
-  // First step of this run (> 0 after --resume).
-  long start_step() const { return start_step_; }
   // The last step end_of_step() saw (dynamics; start_step() before the first).
   long current_step() const { return current_step_; }
   double start_time() const { return start_time_; }
   bool interrupted() const;
 
-  // Throws NumericalError naming the step, point, position and field when
-  // any displacement, velocity or force is NaN or infinite.
-  void check_finite(long step, double t) const;
+  // --- IntegratorHost
+  Model& model() override { return *model_; }
+  const Params& solver() const override { return solver_; }
+  bool damage_enabled() const override { return static_cast<bool>(model_->damage); }
+  void apply_boundary_conditions(double t) override;
+  StableStep stable_step() override;
+  void begin_dynamics(long steps, double dt, const StableStep& stable) override;
+  bool end_of_step(long step, double t) override;
+  bool iteration(long it, double residual, double tolerance) override;
+  void end_statics(long iterations, bool converged, double residual) override;
+  long start_step() const override { return start_step_; }
+  void check_finite(long step, double t) const override;
 
  private:
   void setup();
   void record_energy(double t);
-  double boundary_power(const BoundaryGroup& b) const;
   void write_checkpoint(long step, double t);
   bool load_checkpoint();
   void finish_summary();
@@ -93,6 +76,7 @@ class Simulation {
   RunOptions options_;
   Params solver_;
   std::unique_ptr<Model> model_;
+  std::unique_ptr<BoundaryConditions> boundaries_;
   std::shared_ptr<Integrator> integrator_;
   std::unique_ptr<OutputWriter> output_;
   std::unique_ptr<Progress> progress_;
@@ -111,8 +95,6 @@ class Simulation {
   // run's wall_seconds covers the whole computation, not only its own part.
   double earlier_wall_seconds_ = 0.0;
   std::chrono::steady_clock::time_point run_start_{};
-  double prev_power_time_ = 0.0;
-  bool power_started_ = false;
 };
 
 }  // namespace pdsim

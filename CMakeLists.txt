@@ -29,19 +29,23 @@ add_compile_options(-Wall -Wextra)
 # The bond kernels call std::sqrt in their inner loops; without errno
 # semantics GCC turns them into vector square roots (vsqrtpd).  Nothing in
 # pdsim reads errno after a math call.
-add_compile_options(-fno-math-errno)
+set(PDSIM_ABI_FLAGS -fno-math-errno)
 # No contraction of a*b+c into FMA: the two ends of a bond compute its
 # extension in different loops (vector body, remainder, deep or shallow
 # segment) and must get bitwise the same number, or a bond could break on
 # one side only.  Contraction makes the result depend on the code path.
-add_compile_options(-ffp-contract=off)
+list(APPEND PDSIM_ABI_FLAGS -ffp-contract=off)
 if(PDSIM_ARCH STREQUAL "native")
-  add_compile_options(-march=native)
+  list(APPEND PDSIM_ABI_FLAGS -march=native)
 elseif(PDSIM_ARCH STREQUAL "portable")
-  add_compile_options(-march=x86-64-v2)
+  list(APPEND PDSIM_ABI_FLAGS -march=x86-64-v2)
 else()
   message(FATAL_ERROR "PDSIM_ARCH must be 'native' or 'portable', not '${PDSIM_ARCH}'")
 endif()
+# These flags decide the numbers the kernels (inline, in the headers plugins
+# compile) produce: they are part of the plugin ABI hash and travel with the
+# SDK's pdsim::core target (framework/CMakeLists.txt).
+add_compile_options(${PDSIM_ABI_FLAGS})
 if(PDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="$(cd "${1:-build}" && pwd)"
-dir="$build/framework/CMakeFiles/pdsim_framework.dir"
+dir="$build/framework/CMakeFiles/pdsim_core.dir"
 [ -f "$dir/flags.make" ] || { echo "vectorisation: $dir/flags.make not found: configure $build first" >&2; exit 1; }
 flags="$(sed -n 's/^CXX_FLAGS = //p' "$dir/flags.make")"
 defs="$(sed -n 's/^CXX_DEFINES = //p' "$dir/flags.make")"

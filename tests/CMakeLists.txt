@@ -21,7 +21,7 @@ file(GLOB_RECURSE PDSIM_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp)
 add_executable(pdsim_tests ${PDSIM_TEST_SOURCES})
 target_include_directories(pdsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pdsim_tests PRIVATE pdsim_framework GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+target_link_libraries(pdsim_tests PRIVATE pdsim_study GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 target_compile_definitions(pdsim_tests PRIVATE
   PDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   PDSIM_PLUGIN_DIR="${PDSIM_PLUGIN_OUTPUT_DIR}"
@@ -38,10 +38,15 @@ endif()
 # "# GetParam() = ..." as CMake 3.25 does for generated names.
 gtest_discover_tests(pdsim_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 900)
 
-# Repository checks (tests/repository/): the tree stands alone, and every
-# test has a readable name.
+# Repository checks (tests/repository/): the tree stands alone, plugins
+# build on the core alone, and every test has a readable name.
 add_test(NAME Repository.SelfContained
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/self_contained_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME Repository.PluginsBuildOnTheCoreAlone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/plugin_layers_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PDSIM_PLUGIN_OUTPUT_DIR})
+add_test(NAME Repository.PluginAbiHashFollowsHeadersAndFlags
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/abi_hash_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME Repository.ReadableTestNames
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/test_names_test.sh ${PROJECT_BINARY_DIR})
 # The CalculiX data can be remade (scripts/calculix_reference.sh) where ccx

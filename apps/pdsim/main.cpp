@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "pdsim/core/errors.hpp"
+#include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/plugin/registry.hpp"
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/simulation.hpp"

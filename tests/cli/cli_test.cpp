@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "framework/test_helpers.hpp"
+#include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/plugin/plugin_api.hpp"
 #include "support/test_support.hpp"
 

@@ -14,6 +14,8 @@
 #include "pdsim/interfaces/damage.hpp"
 #include "pdsim/interfaces/material.hpp"
 #include "pdsim/interfaces/microstructure.hpp"
+#include "pdsim/params/toml_params.hpp"
+#include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/plugin/registry.hpp"
 #include "support/test_support.hpp"
 
@@ -40,7 +42,7 @@ struct DirectArgs {
   explicit DirectArgs(toml::table t) : table(std::move(t)) {}
   toml::table table;
   SceneContext scene;
-  Params params() const { return Params(&table, &table, "section", "direct"); }
+  Params params() const { return params_from_toml(&table, &table, "section", "direct"); }
 };
 
 TEST(Registry, LoadsALibraryAndRegistersItsPlugins) {

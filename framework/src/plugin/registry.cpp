@@ -11,6 +11,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "pdsim/core/errors.hpp"
+#include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {
@@ -156,7 +157,9 @@ void Registry::load_library(const std::filesystem::path& path) {
   if (plugin_abi != kPluginAbiVersion) {
     throw PluginError("plugin library " + path.string() + " was built for plugin ABI version " +
                       std::to_string(plugin_abi) + ", but this pdsim has ABI version " +
-                      std::to_string(kPluginAbiVersion) + "; rebuild the plugin against this pdsim");
+                      std::to_string(kPluginAbiVersion) +
+                      " (a hash of the core headers, compiler and flags); rebuild the plugin against this "
+                      "pdsim's headers, e.g. with find_package(pdsim) on its installed SDK");
   }
   CollectingRegistrar registrar;
   try {

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "pdsim/interfaces/damage.hpp"
+#include "pdsim/plugin/plugin_abi.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "pdsim/output/vtk_io.hpp"
 #include "pdsim/plugin/plugin_api.hpp"
+#include "pdsim/util/point_cloud.hpp"
 
 namespace pdsim {
 

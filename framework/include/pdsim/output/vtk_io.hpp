@@ -6,25 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "pdsim/util/vec2.hpp"
+#include "pdsim/util/point_cloud.hpp"
 
 namespace pdsim {
-
-struct PointArray {
-  std::string name;
-  int components = 1;
-  bool integer = false;
-  std::vector<double> values;  // size points * components
-  // Written beside the arrays as the field data "units", one line per array,
-  // "name [unit]: meaning", so that a frame explains itself in ParaView.
-  std::string unit;
-  std::string meaning;
-};
-
-struct PointCloud {
-  std::vector<Vec2> positions;
-  std::vector<PointArray> arrays;
-};
 
 // Writes the cloud as a .vtu, atomically.  Throws OutputError.
 void write_vtu(const std::filesystem::path& path, const PointCloud& cloud);

@@ -4,26 +4,20 @@
 // only convert; they throw std::logic_error on a key the schema never
 // declared (a programming error, not a user error).  fail()/error() turn a
 // plugin's own checks into messages with file:line:column and the dotted key.
+// The TOML tables behind it stay opaque here, so that plugins compile without
+// toml++; the scene loader makes Params with pdsim/params/toml_params.hpp.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <toml++/toml.h>
-
 #include "pdsim/core/diagnostics.hpp"
 #include "pdsim/util/vec2.hpp"
-
 
 namespace pdsim {
 
 class Params {
  public:
   Params() = default;
-  // `table` holds the validated values (defaults filled in); `source` is the
-  // same table as parsed, which alone keeps line and column information
-  // (TOML++ does not copy source positions).  `path` is the dotted path of
-  // the table ("material", "boundary.pull").
-  Params(const toml::table* table, const toml::table* source, std::string path, std::string file);
 
   bool valid() const { return table_ != nullptr; }
   bool has(const std::string& key) const;
@@ -52,16 +46,18 @@ class Params {
   void error(Diagnostics& diag, const std::string& key, const std::string& message) const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
-  const toml::table* raw() const { return table_; }
 
  private:
-  const toml::node& node(const std::string& key) const;
-  const toml::table* table_ = nullptr;
-  const toml::table* source_ = nullptr;
+  friend struct TomlParams;  // params.cpp: the one place that sees the toml++ types
+  Params(const void* table, const void* source, std::string path, std::string file);
+  // toml::table pointers (see params_from_toml): `table_` holds the validated
+  // values (defaults filled in); `source_` is the same table as parsed, which
+  // alone keeps line and column information (TOML++ does not copy source
+  // positions).
+  const void* table_ = nullptr;
+  const void* source_ = nullptr;
   std::string path_;
   std::string file_;
 };
-
-SourcePos source_of(const toml::node& node, const std::string& fallback_file);
 
 }  // namespace pdsim

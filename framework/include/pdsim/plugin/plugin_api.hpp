@@ -18,12 +18,12 @@
 
 namespace pdsim {
 
-// Bump whenever a header under pdsim/ changes in a way that breaks plugins.
-#ifdef PDSIM_PLUGIN_ABI_OVERRIDE  // only for the ABI-mismatch test plugin
-inline constexpr int kPluginAbiVersion = PDSIM_PLUGIN_ABI_OVERRIDE;
-#else
-inline constexpr int kPluginAbiVersion = 3;  // 2: moment-correction weights in CorrectionInput, PointFactors, BondSystem; 3: Model::reference_stiffness
-#endif
+// The plugin ABI version this library was built for: a hash of the core's
+// public headers and of the compiler and flags (pdsim/plugin/plugin_abi.hpp).
+// Defined by a source that pdsim_add_plugin adds to every plugin
+// (cmake/PdsimPluginAbi.cpp), so that only that source, not every file that
+// includes this header, is recompiled when the hash changes.
+int built_plugin_abi();
 
 inline constexpr const char* kPluginEntrySymbol = "pdsim_plugin_entry";
 
@@ -81,10 +81,10 @@ using PluginEntryFn = int(int host_abi_version, Registrar* registrar);
 #define PDSIM_PLUGIN(register_function)                                              \
   namespace {                                                                        \
   int pdsim_plugin_entry_impl(int host_abi_version, ::pdsim::Registrar* registrar) { \
-    if (host_abi_version == ::pdsim::kPluginAbiVersion && registrar != nullptr) {    \
+    if (host_abi_version == ::pdsim::built_plugin_abi() && registrar != nullptr) {   \
       register_function(*registrar);                                                 \
     }                                                                                \
-    return ::pdsim::kPluginAbiVersion;                                               \
+    return ::pdsim::built_plugin_abi();                                              \
   }                                                                                  \
   }                                                                                  \
   BOOST_DLL_ALIAS(pdsim_plugin_entry_impl, pdsim_plugin_entry)

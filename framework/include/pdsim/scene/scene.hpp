@@ -7,7 +7,7 @@
 
 #include <toml++/toml.h>
 
-#include "pdsim/params/params.hpp"
+#include "pdsim/params/toml_params.hpp"
 #include "pdsim/plugin/scene_context.hpp"
 
 namespace pdsim {
@@ -25,7 +25,7 @@ class Scene {
   Scene& operator=(Scene&& other) noexcept;
 
   const std::string& file() const { return file_; }
-  Params root() const { return Params(&resolved_, &parsed_, "", file_); }
+  Params root() const { return params_from_toml(&resolved_, &parsed_, "", file_); }
   Params section(const std::string& name) const { return root().table(name); }
   bool has(const std::string& name) const { return resolved_.contains(name); }
   const SceneContext& context() const { return context_; }

@@ -61,6 +61,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage Re
 include(cmake/PdsimPlugin.cmake)
 
 add_subdirectory(framework)
+include(cmake/PdsimSdk.cmake)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 

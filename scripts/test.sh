@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's second command (and .ci/run): install what is missing, build,
 # and pass every test: the release build (run on a bare copy of the
-# repository), then the address + undefined sanitizer build, then a short
+# repository) and the plugin SDK out of tree (scripts/sdk_check.sh), then the
+# address + undefined sanitizer build, then a short
 # bounded fuzz of scene parsing and validation (scripts/fuzz.sh, clang +
 # libFuzzer; FUZZ_SECONDS, default 30).
 set -euo pipefail
@@ -27,6 +28,9 @@ mkdir "$alone/pdsim"
 git ls-files -z | tar --null -T - -cf - | tar -xf - -C "$alone/pdsim"
 echo "test: the release suite on a bare copy of the repository, $alone/pdsim"
 PDSIM_SOURCE_DIR="$alone/pdsim" ctest --test-dir build --output-on-failure -j"$jobs"
+# The plugin SDK out of tree: install the core into build/sdk, build
+# examples/plugins/* against it, load them with --plugin-path, check results.
+scripts/sdk_check.sh build
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPDSIM_SANITIZE=ON -DPDSIM_BUILD_BENCHMARKS=OFF
 cmake --build build-asan -j"$jobs"

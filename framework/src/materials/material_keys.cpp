@@ -29,9 +29,7 @@ void check_fracture_keys(const Params& material, const SceneContext& ctx, Diagno
   if (k && g) {
     material.error(diag, "energy_release_rate", "give fracture_toughness or energy_release_rate, not both");
   }
-  if (!ctx.damage_enabled || k || g) return;
-  const Params damage = ctx.root.table("damage");
-  if (damage.has("critical_stretch")) return;
+  if (!ctx.damage_enabled || k || g || ctx.damage_critical_stretch) return;
   material.error(diag, "type",
                  "[damage] needs the material's fracture_toughness (K_Ic) or energy_release_rate (Gc), or "
                  "damage.critical_stretch");

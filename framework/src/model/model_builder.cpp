@@ -16,12 +16,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-BoundaryType boundary_type(const std::string& t) {
-  if (t == "velocity") return BoundaryType::Velocity;
-  if (t == "traction") return BoundaryType::Traction;
-  return BoundaryType::Fixed;
-}
-
 // A bond exists when its neighbour does and the visibility rule keeps it
 // (docs/theory.md §4): a hidden bond is treated as a missing neighbour.
 bool bond_exists(const Model& m, std::ptrdiff_t k, int o) {
@@ -89,14 +83,7 @@ void ModelBuilder::build_lattice() {
   }
   stencil_size_ = static_cast<std::size_t>(stencil.size());
 
-  // Fictitious layers: the deepest request per side.
-  for (const auto& b : scene_.root().tables("boundary")) {
-    if (!b.has("side") || b.string("type") == "traction") continue;
-    const int n = static_cast<int>(b.integer("layers"));
-    const std::string side = b.string("side");
-    int& L = side == "left" ? layers_.left : side == "right" ? layers_.right : side == "bottom" ? layers_.bottom : layers_.top;
-    L = std::max(L, n);
-  }
+  layers_ = deepest_layers(scene_.boundaries());  // fictitious layers: the deepest request per side
 
   const Box box = m_->body.bounds();
   const double cells_x = (box.max.x - box.min.x) / dx, cells_y = (box.max.y - box.min.y) / dx;
@@ -199,7 +186,7 @@ void ModelBuilder::assign_grains() {
   m_->material->prepare(m_->bonds.stencil);
 }
 
-std::vector<std::ptrdiff_t> ModelBuilder::side_cells(const std::string& side, int layers, bool fictitious) const {
+std::vector<std::ptrdiff_t> ModelBuilder::side_cells(Side side, int layers, bool fictitious) const {
   const Grid& g = m_->grid;
   std::vector<std::ptrdiff_t> out;
   const int i_last = body_i0_ + body_nx_ - 1, j_last = body_j0_ + body_ny_ - 1;
@@ -210,11 +197,11 @@ std::vector<std::ptrdiff_t> ModelBuilder::side_cells(const std::string& side, in
   };
   const int n = fictitious ? layers : 1;
   for (int l = 0; l < n; ++l) {
-    if (side == "left" || side == "right") {
-      const int i = side == "left" ? (fictitious ? body_i0_ - 1 - l : body_i0_) : (fictitious ? i_last + 1 + l : i_last);
+    if (side == Side::Left || side == Side::Right) {
+      const int i = side == Side::Left ? (fictitious ? body_i0_ - 1 - l : body_i0_) : (fictitious ? i_last + 1 + l : i_last);
       for (int j = body_j0_; j <= j_last; ++j) take(i, j);
     } else {
-      const int j = side == "bottom" ? (fictitious ? body_j0_ - 1 - l : body_j0_) : (fictitious ? j_last + 1 + l : j_last);
+      const int j = side == Side::Bottom ? (fictitious ? body_j0_ - 1 - l : body_j0_) : (fictitious ? j_last + 1 + l : j_last);
       for (int i = body_i0_; i <= i_last; ++i) take(i, j);
     }
   }
@@ -227,41 +214,37 @@ void ModelBuilder::apply_boundaries() {
   const double dx = g.dx();
   m_->constrained.assign(g.cells(), 0);
   bool any_traction = false;
-  for (const auto& b : scene_.root().tables("boundary")) {
+  for (const auto& b : scene_.boundaries()) {
     BoundaryGroup grp;
-    grp.name = b.string("name");
-    grp.type = boundary_type(b.string("type"));
-    if (b.has("side")) {
-      const int layers = grp.type == BoundaryType::Traction ? 0 : static_cast<int>(b.integer("layers"));
-      grp.side = b.string("side");
-      grp.cells = side_cells(grp.side, layers, layers > 0);
+    grp.name = b.name;
+    grp.type = b.type;
+    if (b.by_side()) {
+      grp.side = b.at.side;
+      grp.cells = side_cells(*b.at.side, b.layers, b.layers > 0);
     } else {
-      const Params r = b.table("region");
-      const Box box{r.vec2("min"), r.vec2("max")};
+      const Box box = b.at.region;
       const double slack = 1e-9 * dx;
       const Box grown{{box.min.x - slack, box.min.y - slack}, {box.max.x + slack, box.max.y + slack}};
       for (auto c : m_->points) {
         if (grown.contains(g.position(c))) grp.cells.push_back(c);
       }
     }
-    if (grp.cells.empty()) b.fail(b.has("side") ? "side" : "region", "boundary '" + grp.name + "' selects no points");
+    if (grp.cells.empty()) {
+      b.source.fail(b.by_side() ? "side" : "region", "boundary '" + grp.name + "' selects no points");
+    }
+    grp.traction = b.traction;
+    grp.velocity = b.velocity;
+    grp.ramp_time = b.ramp_time;
+    grp.constrain_x = b.constrain_x;
+    grp.constrain_y = b.constrain_y;
     if (grp.type == BoundaryType::Traction) {
-      grp.traction = b.vec2("traction");
-      grp.ramp_time = b.real("ramp_time");
       any_traction = true;
     } else {
-      for (const auto& comp : b.strings("components")) {
-        (comp == "x" ? grp.constrain_x : grp.constrain_y) = true;
-      }
-      if (grp.type == BoundaryType::Velocity) {
-        grp.velocity = b.vec2("velocity");
-        grp.ramp_time = b.real("ramp_time");
-      }
       const unsigned char bits = (grp.constrain_x ? kConstrainX : 0) | (grp.constrain_y ? kConstrainY : 0);
       for (auto c : grp.cells) {
         if (m_->constrained[c] & bits) {
-          b.fail("name", "boundary '" + grp.name + "' prescribes a component that another boundary already "
-                         "prescribes at point (" + format_sig(g.position(c).x) + ", " + format_sig(g.position(c).y) + ")");
+          b.source.fail("name", "boundary '" + grp.name + "' prescribes a component that another boundary already "
+                                "prescribes at point (" + format_sig(g.position(c).x) + ", " + format_sig(g.position(c).y) + ")");
         }
         m_->constrained[c] |= bits;
       }
@@ -276,8 +259,7 @@ void ModelBuilder::apply_boundaries() {
 }
 
 void ModelBuilder::mark_no_fail() {
-  if (!scene_.has("damage")) return;
-  const auto zones = scene_.section("damage").tables("no_fail");
+  const auto& zones = scene_.no_fail_zones();
   if (zones.empty()) return;
   const Grid& g = m_->grid;
   const Box box = m_->body.bounds();
@@ -287,23 +269,23 @@ void ModelBuilder::mark_no_fail() {
     for (auto c : m_->points) {
       const Vec2 p = g.position(c);
       bool in = false;
-      if (z.has("side")) {
-        const std::string side = z.string("side");
-        const double w = z.real("width");
-        if (side == "left") in = p.x < box.min.x + w;
-        else if (side == "right") in = p.x > box.max.x - w;
-        else if (side == "bottom") in = p.y < box.min.y + w;
-        else in = p.y > box.max.y - w;
+      const double w = z.width;
+      if (!z.at.side) {
+        in = z.at.region.contains(p);
       } else {
-        const Params r = z.table("region");
-        in = Box{r.vec2("min"), r.vec2("max")}.contains(p);
+        switch (*z.at.side) {
+          case Side::Left: in = p.x < box.min.x + w; break;
+          case Side::Right: in = p.x > box.max.x - w; break;
+          case Side::Bottom: in = p.y < box.min.y + w; break;
+          case Side::Top: in = p.y > box.max.y - w; break;
+        }
       }
       if (in) {
         m_->no_fail[c] = 1;
         ++marked;
       }
     }
-    if (marked == 0) z.fail(z.has("side") ? "side" : "region", "this no-fail region holds no points");
+    if (marked == 0) z.source.fail(z.at.side ? "side" : "region", "this no-fail region holds no points");
   }
 }
 

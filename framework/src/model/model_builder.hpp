@@ -16,9 +16,6 @@ class ModelBuilder {
   std::unique_ptr<Model> build();
 
  private:
-  struct Layers {
-    int left = 0, right = 0, bottom = 0, top = 0;
-  };
   struct BondCoefs {
     double gd = 0.0, cb = 0.0, ecrit = 0.0;
   };
@@ -36,7 +33,7 @@ class ModelBuilder {
   void allocate_fields();
   void make_blocks();
 
-  std::vector<std::ptrdiff_t> side_cells(const std::string& side, int layers, bool fictitious) const;
+  std::vector<std::ptrdiff_t> side_cells(Side side, int layers, bool fictitious) const;
   BondCoefs bond_coefs(std::ptrdiff_t k, int o) const;
   bool is_cracked(std::ptrdiff_t k, int o) const {
     return !cracked_.empty() && cracked_.count(static_cast<std::uint64_t>(k) * stencil_size_ + o) > 0;
@@ -47,7 +44,7 @@ class ModelBuilder {
   ModelNeeds needs_;
   std::unique_ptr<Model> m_;
   std::shared_ptr<Microstructure> microstructure_;
-  Layers layers_;
+  SideLayers layers_;
   int body_i0_ = 0, body_j0_ = 0, body_nx_ = 0, body_ny_ = 0;  // body cells inside the grid
   std::unordered_set<std::uint64_t> cracked_;
   std::size_t stencil_size_ = 0;

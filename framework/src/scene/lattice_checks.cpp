@@ -27,16 +27,6 @@ struct BodyLattice {
   }
 };
 
-// The deepest layer request on the left and the bottom (as build_lattice).
-void layers(const Params& root, int& left, int& bottom) {
-  for (const auto& b : root.tables("boundary")) {
-    if (!b.has("side") || b.string("type") == "traction") continue;
-    const int n = static_cast<int>(b.integer("layers"));
-    if (b.string("side") == "left") left = std::max(left, n);
-    if (b.string("side") == "bottom") bottom = std::max(bottom, n);
-  }
-}
-
 enum class Scan { Found, None, Skipped };
 
 // Whether a body cell in the index window of `window` satisfies `in`.
@@ -59,10 +49,9 @@ Scan find_point(const BodyLattice& l, const Box& window, const std::function<boo
 
 // A region entirely inside the body's box, where no fictitious point lies:
 // it selects points only if a body cell lies in it.
-void check_region(const BodyLattice& l, const Body& body, const Params& owner, double slack, const std::string& what,
-                  Diagnostics& diag) {
-  const Params r = owner.table("region");
-  const Box box{{r.vec2("min").x - slack, r.vec2("min").y - slack}, {r.vec2("max").x + slack, r.vec2("max").y + slack}};
+void check_region(const BodyLattice& l, const Body& body, const Box& region, const Params& owner, double slack,
+                  const std::string& what, Diagnostics& diag) {
+  const Box box{{region.min.x - slack, region.min.y - slack}, {region.max.x + slack, region.max.y + slack}};
   const bool inside_box = box.min.x >= l.box.min.x && box.min.y >= l.box.min.y && box.max.x <= l.box.max.x &&
                           box.max.y <= l.box.max.y;
   if (!inside_box) return;
@@ -72,7 +61,7 @@ void check_region(const BodyLattice& l, const Body& body, const Params& owner, d
 
 }  // namespace
 
-void check_lattice_points(const Params& root, const SceneContext& ctx, Diagnostics& diag) {
+void check_lattice_points(const Params& root, const SceneContext& ctx, const SceneSpecs& specs, Diagnostics& diag) {
   if (diag.has_errors()) return;
   Body body;
   try {
@@ -88,7 +77,9 @@ void check_lattice_points(const Params& root, const SceneContext& ctx, Diagnosti
   if (!(cells_x * cells_y < 2.0e9)) return;  // the model builder names the count
   l.nx = std::max(1, static_cast<int>(std::ceil(cells_x - 1e-9)));
   l.ny = std::max(1, static_cast<int>(std::ceil(cells_y - 1e-9)));
-  layers(root, l.left, l.bottom);
+  const SideLayers layers = deepest_layers(specs.boundaries);  // as build_lattice
+  l.left = layers.left;
+  l.bottom = layers.bottom;
 
   const auto in_body = [&](Vec2 p) { return body.contains(p); };
   const Scan any = find_point(l, l.box, in_body);
@@ -106,14 +97,12 @@ void check_lattice_points(const Params& root, const SceneContext& ctx, Diagnosti
     return;
   }
 
-  for (const auto& b : root.tables("boundary")) {
-    if (!b.has("region")) continue;
-    check_region(l, body, b, 1e-9 * l.dx, "boundary '" + b.string("name") + "' selects no points", diag);
+  for (const auto& b : specs.boundaries) {
+    if (b.by_side()) continue;
+    check_region(l, body, b.at.region, b.source, 1e-9 * l.dx, "boundary '" + b.name + "' selects no points", diag);
   }
-  if (root.has("damage")) {
-    for (const auto& z : root.table("damage").tables("no_fail")) {
-      if (z.has("region")) check_region(l, body, z, 0.0, "this no-fail region holds no points", diag);
-    }
+  for (const auto& z : specs.no_fail) {
+    if (!z.at.side) check_region(l, body, z.at.region, z.source, 0.0, "this no-fail region holds no points", diag);
   }
 }
 

@@ -37,22 +37,10 @@ Scene load_scene_text(const std::string& text, const std::string& name, const st
   return scene;
 }
 
-Scene::Scene(Scene&& other) noexcept { *this = std::move(other); }
-
-Scene& Scene::operator=(Scene&& other) noexcept {
-  file_ = std::move(other.file_);
-  parsed_ = std::move(other.parsed_);
-  resolved_ = std::move(other.resolved_);
-  context_ = std::move(other.context_);
-  warnings_ = std::move(other.warnings_);
-  context_.root = root();  // the tables now live here
-  return *this;
-}
-
 void Scene::finish(const Registry& registry) {
   context_ = make_scene_context(root(), file_);
   Diagnostics diag;
-  check_scene(root(), context_, registry, diag);
+  specs_ = check_scene(root(), context_, registry, diag);
   diag.throw_if_errors();
   warnings_ = diag.warnings();
 }

@@ -26,18 +26,6 @@ void check_shape(const Params& s, Diagnostics& diag) {
   }
 }
 
-void check_placement(const Params& p, Diagnostics& diag) {
-  const bool side = p.has("side"), region = p.has("region");
-  if (side == region) {
-    p.error(diag, side ? "region" : "side", "give exactly one of 'side' and 'region'");
-  }
-  if (region) {
-    const Params r = p.table("region");
-    const Vec2 lo = r.vec2("min"), hi = r.vec2("max");
-    if (!(lo.x <= hi.x && lo.y <= hi.y)) r.error(diag, "max", "must not be below min");
-  }
-}
-
 // A name that becomes a file name, or may one day (probes/<name>.csv;
 // boundaries name energy.csv columns, cut-outs --set paths): one plain path
 // segment, never a way out of the output directory.
@@ -80,12 +68,14 @@ SceneContext make_scene_context(const Params& root, const std::string& file) {
   ctx.horizon_factor = lattice.real("horizon_factor");
   ctx.horizon = ctx.horizon_factor * ctx.spacing;
   ctx.damage_enabled = root.has("damage");
+  ctx.damage_critical_stretch = ctx.damage_enabled && root.table("damage").has("critical_stretch");
   ctx.has_microstructure = root.has("microstructure");
-  ctx.root = root;
+  ctx.surface_correction = root.table("corrections").string("surface");
   return ctx;
 }
 
-void check_scene(const Params& root, const SceneContext& ctx, const Registry& registry, Diagnostics& diag) {
+SceneSpecs check_scene(const Params& root, const SceneContext& ctx, const Registry& registry, Diagnostics& diag) {
+  SceneSpecs specs;
   const Params body = root.table("body");
   check_shape(body, diag);
   for (const auto& c : body.tables("cutout")) {
@@ -93,18 +83,18 @@ void check_scene(const Params& root, const SceneContext& ctx, const Registry& re
     check_file_name(c, "body.cutout", diag);
   }
   for (const auto& b : root.tables("boundary")) {
-    check_placement(b, diag);
+    specs.boundaries.push_back(read_boundary_spec(b, diag));
     check_file_name(b, "boundary", diag);
   }
   for (const auto& p : root.table("output").tables("probe")) check_file_name(p, "output.probe", diag);
   if (root.has("damage")) {
-    for (const auto& z : root.table("damage").tables("no_fail")) check_placement(z, diag);
+    for (const auto& z : root.table("damage").tables("no_fail")) specs.no_fail.push_back(read_no_fail_spec(z, diag));
   }
   for (const auto& c : root.tables("crack")) {
     const Vec2 a = c.vec2("from"), b = c.vec2("to");
     if (a.x == b.x && a.y == b.y) c.error(diag, "to", "the crack segment has zero length");
   }
-  check_lattice_points(root, ctx, diag);
+  check_lattice_points(root, ctx, specs, diag);
   if (!diag.has_errors()) warn_outside_body(root, ctx.spacing, diag);
   const Params material = root.table("material");
   // Beyond a million degrees an angle is a typo, and its sine a rounding
@@ -137,6 +127,7 @@ void check_scene(const Params& root, const SceneContext& ctx, const Registry& re
   const Params corrections = root.table("corrections");
   run_plugin_check(registry, PluginKind::SurfaceCorrection, corrections.string("surface"), corrections, ctx, diag);
   run_plugin_check(registry, PluginKind::VolumeCorrection, corrections.string("volume"), corrections, ctx, diag);
+  return specs;
 }
 
 }  // namespace pdsim

@@ -36,12 +36,6 @@ int harmonics_setting(const Params& p, Diagnostics& diag) {
   return -1;
 }
 
-std::string surface_correction(const SceneContext& scene) {
-  if (!scene.root.has("corrections")) return "moment";
-  const Params c = scene.root.table("corrections");
-  return c.has("surface") ? c.string("surface") : "moment";
-}
-
 const char* kOtherCrystals =
     "use a crystal with 1/3 < A < 3 (alpha-Fe has A = 2.41, Si 1.56), or model it as isotropic with "
     "osb_isotropic and averaged constants.";
@@ -126,7 +120,7 @@ CubicBondShape osb_cubic_shape(const Params& p, const SceneContext& scene, Diagn
       setting == kAuto ? choose_cubic_harmonics(k.b1, k.b2) : fit_cubic_harmonics(k.b1, k.b2, setting);
   if (s.K == 1 ? !paper_form_positive(p, crystal, s, diag) : !harmonics_positive(p, crystal, s, setting == kAuto, diag))
     return paper;
-  if (s.K > 1 && surface_correction(scene) == "energy") {
+  if (s.K > 1 && scene.surface_correction == "energy") {
     p.error(diag, "harmonics",
             "this crystal (A = " + format_sig(crystal.zener(), 4) + ") needs K = " + std::to_string(s.K) +
                 " cubic harmonics, and [corrections] surface = \"energy\" cannot correct them: the energy method "

@@ -45,10 +45,13 @@ enum Face { kLeft = 0, kRight = 1, kBottom = 2, kTop = 3 };
 constexpr int kFaceDi[4] = {-1, 1, 0, 0};
 constexpr int kFaceDj[4] = {0, 0, -1, 1};
 
-int face_of_side(const std::string& side) {
-  if (side == "left") return kLeft;
-  if (side == "right") return kRight;
-  if (side == "bottom") return kBottom;
+int face_of_side(Side side) {
+  switch (side) {
+    case Side::Left: return kLeft;
+    case Side::Right: return kRight;
+    case Side::Bottom: return kBottom;
+    case Side::Top: break;
+  }
   return kTop;
 }
 
@@ -120,7 +123,7 @@ std::vector<double> edge_weights(int order, double h) {
 // The face along which a traction group acts: its side, or for a region the
 // one face every cell of the group has on the body's outline; -1 if none is.
 int traction_face(const Grid& g, const BoundaryGroup& b) {
-  if (!b.side.empty()) return face_of_side(b.side);
+  if (b.side) return face_of_side(*b.side);
   int found = -1;
   for (int f = 0; f < 4; ++f) {
     bool all = true;

@@ -1,6 +1,7 @@
 #pragma once
 // Boundary conditions as groups of points (theory.md §8).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,11 +11,14 @@ namespace pdsim {
 
 enum class BoundaryType { Fixed, Velocity, Traction };
 
+// An edge of the body's bounding box.
+enum class Side { Left, Right, Bottom, Top };
+
 struct BoundaryGroup {
   std::string name;
   BoundaryType type = BoundaryType::Fixed;
   std::vector<std::ptrdiff_t> cells;
-  std::string side;  // "left" | "right" | "bottom" | "top" when placed by side; "" for a region
+  std::optional<Side> side;  // placed by side; empty for a region
   bool constrain_x = false, constrain_y = false;
   Vec2 velocity{};   // Velocity
   Vec2 traction{};   // Traction (Pa); acts as body force traction / dx

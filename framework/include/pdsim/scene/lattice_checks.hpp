@@ -12,6 +12,7 @@
 #include "pdsim/core/diagnostics.hpp"
 #include "pdsim/params/params.hpp"
 #include "pdsim/plugin/scene_context.hpp"
+#include "pdsim/scene/boundary_spec.hpp"
 
 namespace pdsim {
 
@@ -19,6 +20,6 @@ inline constexpr double kMaxLatticeScan = 4.0e6;
 
 // Records the problems in `diag`; does nothing when it holds errors already
 // (the body may then not be constructible).
-void check_lattice_points(const Params& root, const SceneContext& ctx, Diagnostics& diag);
+void check_lattice_points(const Params& root, const SceneContext& ctx, const SceneSpecs& specs, Diagnostics& diag);
 
 }  // namespace pdsim

@@ -9,6 +9,7 @@
 
 #include "pdsim/params/params.hpp"
 #include "pdsim/plugin/scene_context.hpp"
+#include "pdsim/scene/boundary_spec.hpp"
 
 namespace pdsim {
 
@@ -17,18 +18,21 @@ class Registry;
 class Scene {
  public:
   Scene() = default;
-  // The context holds a view into this scene's own tables, so a copy would
-  // point into the original; moves re-point it.
+  // The typed specs hold views into this scene's nested tables, which a
+  // move keeps in place and a copy would not.
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
-  Scene(Scene&& other) noexcept;
-  Scene& operator=(Scene&& other) noexcept;
+  Scene(Scene&& other) noexcept = default;
+  Scene& operator=(Scene&& other) noexcept = default;
 
   const std::string& file() const { return file_; }
   Params root() const { return Params(&resolved_, &parsed_, "", file_); }
   Params section(const std::string& name) const { return root().table(name); }
   bool has(const std::string& name) const { return resolved_.contains(name); }
   const SceneContext& context() const { return context_; }
+  // [[boundary]] and [[damage.no_fail]], typed (scene/boundary_spec.hpp).
+  const std::vector<BoundarySpec>& boundaries() const { return specs_.boundaries; }
+  const std::vector<NoFailSpec>& no_fail_zones() const { return specs_.no_fail; }
   const std::vector<std::string>& warnings() const { return warnings_; }
   const toml::table& resolved() const { return resolved_; }
   // The resolved scene as TOML text (resolved.toml).
@@ -44,6 +48,7 @@ class Scene {
   toml::table parsed_;
   toml::table resolved_;
   SceneContext context_;
+  SceneSpecs specs_;
   std::vector<std::string> warnings_;
 };
 

@@ -1,0 +1,87 @@
+// The typed boundary layer (scene/boundary_spec.hpp): validation turns
+// [[boundary]] and [[damage.no_fail]] into enums and numbers, an edge or a
+// type without an enum value is an input error at its key, and plugins get
+// the facts of other sections through SceneContext, never the whole scene.
+#include <gtest/gtest.h>
+
+#include "framework/test_helpers.hpp"
+#include "pdsim/scene/boundary_spec.hpp"
+#include "pdsim/scene/scene.hpp"
+#include "pdsim/scene/toml_text.hpp"
+#include "support/test_support.hpp"
+
+namespace pdsim::test {
+namespace {
+
+std::string all_errors(const Diagnostics& diag) {
+  std::string out;
+  for (const auto& e : diag.errors()) out.append(e.str()).append("\n");
+  return out;
+}
+
+TEST(TypedBoundaries, TheTinySceneGivesEnumsAndNumbers) {
+  const Scene scene = scene_from_text(tiny_scene());
+  const auto& b = scene.boundaries();
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0].name, "clamp");
+  EXPECT_EQ(b[0].type, BoundaryType::Fixed);
+  EXPECT_EQ(b[0].at.side, Side::Left);
+  EXPECT_EQ(b[0].layers, 3);  // the schema's default
+  EXPECT_TRUE(b[0].constrain_x && b[0].constrain_y);
+  EXPECT_EQ(b[1].type, BoundaryType::Traction);
+  EXPECT_EQ(b[1].at.side, Side::Right);
+  EXPECT_EQ(b[1].layers, 0);  // a traction adds no fictitious layers
+  EXPECT_EQ(b[1].traction.x, 1.0e8);
+  const SideLayers deepest = deepest_layers(b);
+  EXPECT_EQ(deepest.left, 3);
+  EXPECT_EQ(deepest.right, 0);
+}
+
+TEST(TypedBoundaries, SideNamesRoundTrip) {
+  for (Side s : {Side::Left, Side::Right, Side::Bottom, Side::Top}) EXPECT_EQ(side_from_name(side_name(s)), s);
+  EXPECT_FALSE(side_from_name("middle"));
+  EXPECT_FALSE(boundary_type_from_name("spring"));
+  EXPECT_EQ(boundary_type_from_name("velocity"), BoundaryType::Velocity);
+}
+
+// The schema refuses these words first; the typed layer refuses them too,
+// at their place, instead of making a Fixed boundary of them.
+TEST(TypedBoundaries, UnknownTypeAndSideAreInputErrorsAtTheirKeys) {
+  const std::string text = "name = \"x\"\ntype = \"spring\"\nside = \"middle\"\n";
+  const toml::table t = parse_toml_text(text, "test.toml");
+  Diagnostics diag;
+  read_boundary_spec(Params(&t, &t, "boundary.x", "test.toml"), diag);
+  const std::string a = all_errors(diag);
+  EXPECT_CONTAINS(a, position_of(text, "\"spring\"") + ": key 'boundary.x.type': boundary type 'spring' is not one of");
+  EXPECT_CONTAINS(a, position_of(text, "\"middle\"") + ": key 'boundary.x.side': 'middle' is not an edge");
+}
+
+TEST(TypedBoundaries, NoFailZonesAreTyped) {
+  std::string text = tiny_scene();
+  text.append("\n[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.01\n"
+              "[[damage.no_fail]]\nside = \"right\"\nwidth = 2.0e-3\n"
+              "[[damage.no_fail]]\nregion = { min = [0.0, 0.0], max = [0.005, 0.01] }\n");
+  const Scene scene = scene_from_text(text);
+  const auto& z = scene.no_fail_zones();
+  ASSERT_EQ(z.size(), 2u);
+  EXPECT_EQ(z[0].at.side, Side::Right);
+  EXPECT_EQ(z[0].width, 2.0e-3);
+  EXPECT_FALSE(z[1].at.side);
+  EXPECT_EQ(z[1].at.region.max.x, 0.005);
+}
+
+TEST(SceneFacts, PluginsSeeOtherSectionsAsTypedFacts) {
+  const Scene plain = scene_from_text(tiny_scene());
+  EXPECT_FALSE(plain.context().damage_enabled);
+  EXPECT_FALSE(plain.context().damage_critical_stretch);
+  EXPECT_EQ(plain.context().surface_correction, plain.section("corrections").string("surface"));
+  const Scene fixed_s0 =
+      scene_from_text(tiny_scene() + "\n[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.01\n");
+  EXPECT_TRUE(fixed_s0.context().damage_enabled);
+  EXPECT_TRUE(fixed_s0.context().damage_critical_stretch);
+  const Scene energy = scene_from_text(tiny_scene(), {"corrections.surface=\"energy\""});
+  EXPECT_EQ(energy.context().surface_correction, "energy");
+}
+
+}  // namespace
+}  // namespace pdsim::test

@@ -300,6 +300,18 @@ values = [[1, 2], [3]]
   EXPECT_CONTAINS(a, at(text, "[3]") + ": key 'zip.values': expected a tuple of 2 values");
 }
 
+// The study's own keys are checked by the scene validator against the
+// study schema: the scene's wording for types, ranges and missing keys.
+TEST_F(StudyFile, StudyKeysAreCheckedByTheSceneValidator) {
+  const std::string text = kHead + "repeat = 101\nname = 7\n[[plot]]\ny = \"points\"\nlog_x = \"yes\"\n";
+  const std::string a = all(errors(text));
+  EXPECT_CONTAINS(a, at(text, "101") + ": key 'study.repeat': value 101");
+  EXPECT_CONTAINS(a, "is out of range (allowed: [1");
+  EXPECT_CONTAINS(a, at(text, "7") + ": key 'study.name': expected a string, got integer 7");
+  EXPECT_CONTAINS(a, at(text, "[[plot]]") + ": missing required key 'plot.x' (the column on the x axis)");
+  EXPECT_CONTAINS(a, at(text, "\"yes\"") + ": key 'plot.log_x': expected true or false");
+}
+
 TEST_F(StudyFile, MissingAndBadScene) {
   EXPECT_CONTAINS(all(errors("[study]\nname = \"x\"\n")), "key 'study.scene' is required");
   EXPECT_CONTAINS(all(errors("[sweep]\n\"a.b\" = [1]\n")), "no [study] table");

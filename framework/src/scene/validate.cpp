@@ -273,6 +273,10 @@ class Validator {
       case ParamType::Table: {
         const auto* t = node.as_table();
         if (!t) return type_error(node, spec, key_path);
+        if (!spec.nested) {
+          out.insert_or_assign(key, *t);
+          break;
+        }
         out.insert_or_assign(key, table(*t, *spec.nested, key_path));
         break;
       }
@@ -280,6 +284,10 @@ class Validator {
         const auto* arr = node.as_array();
         if (!arr || !arr->is_array_of_tables()) {
           if (!(arr && arr->empty())) return type_error(node, spec, key_path);
+        }
+        if (!spec.nested) {
+          out.insert_or_assign(key, *arr);
+          break;
         }
         toml::array tables;
         std::set<std::string> names;
@@ -311,8 +319,14 @@ class Validator {
     for (const auto& a : allowed) {
       if (a == v) return true;
     }
-    std::string msg = "value \"" + v + "\" is not allowed";
     const std::string near = closest_match(v, allowed);
+    if (!spec.choice_noun.empty()) {
+      std::string msg = "'" + v + "' is not a " + spec.choice_noun + " (one of: " + join(allowed, ", ") + ")";
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      bad(node, key_path, msg);
+      return false;
+    }
+    std::string msg = "value \"" + v + "\" is not allowed";
     if (!near.empty()) msg += " (did you mean \"" + near + "\"?)";
     msg += allowed.empty() ? std::string("; no ") + spec.plugin_kind + " plugins are registered"
                            : "; allowed: " + join(allowed, ", ");

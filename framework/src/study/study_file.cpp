@@ -1,5 +1,7 @@
-// Study files (docs/studies.md): parsing, strict validation and expansion
-// into runs.
+// Study files (docs/studies.md): parsing and strict validation.  The keys
+// of the study itself are checked by the scene validator against
+// study_file_schema(); the tables of scene keys ([set], [sweep], [[zip]],
+// [[case]]) are read here, and expansion into runs is study_expand.cpp's.
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -9,10 +11,15 @@
 #include <sstream>
 
 #include "pdsim/core/errors.hpp"
+#include "pdsim/params/params.hpp"
+#include "pdsim/plugin/registry.hpp"
 #include "pdsim/scene/input_file.hpp"
 #include "pdsim/scene/overrides.hpp"
 #include "pdsim/scene/toml_text.hpp"
+#include "pdsim/scene/validate.hpp"
 #include "pdsim/study/study.hpp"
+#include "pdsim/study/study_schema.hpp"
+#include "study_expand.hpp"
 #include "pdsim/util/file_name.hpp"
 #include "pdsim/util/format.hpp"
 
@@ -128,42 +135,21 @@ std::string describe(const toml::node& n) {
   return "a date or time";
 }
 
+// Why `name` cannot be a file or folder name ("" if it can).
+std::string file_name_refusal(const std::string& name) {
+  const std::string why = file_name_problem(name);
+  if (why.empty()) return "";
+  std::string msg = "\"";
+  msg.append(name.substr(0, 40)).append(name.size() > 40 ? "...\" " : "\" ");
+  return msg.append(why).append("; it must be ").append(file_name_rule());
+}
+
 // A scene key and its value as written in a table of the study.
 struct Leaf {
   std::string key;
   const toml::node* node = nullptr;
   SourcePos where;
 };
-
-// The last segment of a dotted key, for case names.
-std::string leaf_word(const std::string& key) {
-  const auto dot = key.rfind('.');
-  return dot == std::string::npos ? key : key.substr(dot + 1);
-}
-
-// A value as a word: strings without their quotes.
-std::string value_word(const std::string& literal) {
-  if (literal.size() >= 2 && literal.front() == '"' && literal.back() == '"') return literal.substr(1, literal.size() - 2);
-  return literal;
-}
-
-// Letters, digits and . _ - + = survive in folder names; runs of anything
-// else become one '-'.
-std::string file_word(const std::string& s, std::size_t max_length = 64) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (std::isalnum(c) || c == '.' || c == '_' || c == '-' || c == '+' || c == '=') {
-      out.push_back(static_cast<char>(c));
-    } else if (!out.empty() && out.back() != '-') {
-      out.push_back('-');
-    }
-  }
-  while (!out.empty() && (out.back() == '-' || out.back() == '.')) out.pop_back();
-  while (!out.empty() && (out.front() == '-' || out.front() == '.')) out.erase(out.begin());
-  if (out.size() > max_length) out.resize(max_length);
-  while (!out.empty() && (out.back() == '-' || out.back() == '.')) out.pop_back();
-  return out;
-}
 
 class Parser {
  public:
@@ -244,18 +230,10 @@ class Parser {
   // plots/<name>.png): refused unless it is one plain path segment.
   bool file_name(const toml::table& t, const std::string& path, const std::string& key, std::string& out) {
     if (!string(t, path, key, out)) return false;
-    const std::string why = file_name_problem(out);
+    const std::string why = file_name_refusal(out);
     if (why.empty()) return true;
-    std::string msg = "key '";
-    msg.append(dotted(path, key)).append("': \"").append(out.substr(0, 40)).append(out.size() > 40 ? "...\" " : "\" ");
-    msg.append(why).append("; it must be ").append(file_name_rule());
-    error(where(*t.get(key)), msg);
+    error(where(*t.get(key)), "key '" + dotted(path, key) + "': " + why);
     return false;
-  }
-
-  void boolean(const toml::table& t, const std::string& path, const std::string& key, bool& out) {
-    const auto* n = typed(t, path, key, [](const toml::node& x) { return x.is_boolean(); }, "true or false");
-    if (n) out = n->as_boolean()->get();
   }
 
   const toml::table* table(const toml::table& t, const std::string& path, const std::string& key) {
@@ -462,10 +440,15 @@ class Parser {
 
   // The axes of a table's `sweep` and `zip` keys, in file order.
   std::vector<StudyAxis> axes(const toml::table& t, const std::string& path) {
+    return axes_of(table(t, path, "sweep"), t.get("zip"), path);
+  }
+
+  // The axes of a `sweep` table and a `zip` array (either may be null).
+  std::vector<StudyAxis> axes_of(const toml::table* sweep_table, const toml::node* zip_node, const std::string& path) {
     std::vector<StudyAxis> out;
-    if (const toml::table* s = table(t, path, "sweep")) out = sweep(*s, dotted(path, "sweep"));
-    if (const toml::node* z = t.get("zip")) {
-      for (auto& a : zip(*z, dotted(path, "zip"))) out.push_back(std::move(a));
+    if (sweep_table) out = sweep(*sweep_table, dotted(path, "sweep"));
+    if (zip_node) {
+      for (auto& a : zip(*zip_node, dotted(path, "zip"))) out.push_back(std::move(a));
     }
     std::stable_sort(out.begin(), out.end(), [](const StudyAxis& a, const StudyAxis& b) { return before(a.where, b.where); });
     return out;
@@ -493,161 +476,127 @@ class Parser {
 };
 
 
-// The name of a case: its own, or else its keys' values, then the values
-// of its swept keys.
-std::string case_name(const StudyCaseSpec& spec, const std::vector<const std::vector<StudySetting>*>& combo) {
-  std::vector<std::string> parts;
-  if (!spec.name.empty()) {
-    parts.push_back(spec.name);
-  } else {
-    for (const auto& s : spec.settings) parts.push_back(leaf_word(s.key) + "=" + value_word(s.value));
+// The study as the validator resolved it (defaults filled in) beside the
+// file as parsed, which alone keeps the source positions.
+struct StudyTables {
+  const toml::table& parsed;
+  toml::table resolved;
+  const std::string& file;
+  // A section the validator accepted as a table (Params over both), or an
+  // invalid Params.
+  Params section(const std::string& key) const {
+    const toml::table* r = resolved.get_as<toml::table>(key);
+    const toml::table* p = parsed.get_as<toml::table>(key);
+    return r && p ? Params(r, p, key, file) : Params();
   }
-  for (const auto* point : combo) {
-    for (const auto& s : *point) parts.push_back(leaf_word(s.key) + "=" + value_word(s.value));
+  // An array of tables the validator accepted: the parsed entries.
+  const toml::array* entries(const std::string& key) const {
+    return resolved.contains(key) ? parsed.get_as<toml::array>(key) : nullptr;
   }
-  std::string name = file_word(join(parts, "_"));
-  return name.empty() ? std::string("base") : name;
+};
+
+// Records "key 'path.key': why" when the key's value cannot be a file name.
+bool check_file_name(const Params& p, const std::string& key, Diagnostics& diag) {
+  const std::string why = file_name_refusal(p.string(key));
+  if (!why.empty()) p.error(diag, key, why);
+  return why.empty();
 }
 
-// The next point of the product (an odometer, the last axis fastest);
-// false after the last.
-bool next_combination(std::vector<std::size_t>& at, const std::vector<const StudyAxis*>& axes) {
-  for (std::size_t i = axes.size(); i-- > 0;) {
-    if (++at[i] < axes[i]->points.size()) return true;
-    at[i] = 0;
-  }
-  return false;
-}
-
-}  // namespace
-
-Study load_study(const std::string& path, const std::vector<std::string>& overrides) {
-  return load_study_text(read_input_file(path, "study file"), path, overrides);
-}
-
-Study load_study_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
-  const toml::table root = parse_toml_text(text, name);
-  Diagnostics diag;
-  Parser p(name, diag);
-  Study st;
-  st.file = name;
-  st.text = text;
-  const std::string stem = fs::path(name).stem().string();
-
-  p.check_keys(root, "", {"study", "set", "sweep", "zip", "case", "plot", "sheet"});
-
-  // [study]
+// [study]: the base scene (relative to the study file), mode, names.
+void read_study_section(const StudyTables& tables, Study& st, Diagnostics& diag) {
+  const std::string stem = fs::path(st.file).stem().string();
   st.name = stem.empty() ? std::string("study") : stem;
   st.directory = "out/" + st.name;  // from the working directory, as a scene's output.directory
-  if (const toml::table* s = p.table(root, "", "study")) {
-    p.check_keys(*s, "study", {"name", "description", "scene", "mode", "directory", "color_by", "repeat"});
-    p.repeat(*s, "study", st.repeat);
-    p.string(*s, "study", "color_by", st.color_by);
-    p.string(*s, "study", "name", st.name);
-    p.string(*s, "study", "description", st.description);
-    p.string(*s, "study", "directory", st.directory);
-    std::string mode = "run";
-    if (p.string(*s, "study", "mode", mode)) {
-      if (mode == "compare") {
-        st.mode = StudyMode::Compare;
-      } else if (mode != "run") {
-        p.error(p.where(*s->get("mode")),
-                "key 'study.mode': '" + mode + "' is not a mode (one of: run, compare)");
+  const Params s = tables.section("study");
+  if (!s.valid()) {
+    if (!tables.parsed.contains("study")) {
+      diag.error(SourcePos{st.file, 1, 1}, "no [study] table: a study needs at least [study] scene = \"BASE_SCENE.toml\"");
+    }
+    return;
+  }
+  // A value the validator refused is absent: its default does not stand in.
+  if (s.has("repeat")) st.repeat = static_cast<int>(s.integer("repeat"));
+  st.mode = s.has("mode") && s.string("mode") == "compare" ? StudyMode::Compare : StudyMode::Run;
+  const std::pair<const char*, std::string*> strings[] = {
+      {"color_by", &st.color_by}, {"name", &st.name}, {"description", &st.description}, {"directory", &st.directory}};
+  for (const auto& [key, out] : strings) {
+    if (s.has(key)) *out = s.string(key);
+  }
+  if (!s.has("scene")) {
+    if (!tables.parsed.get_as<toml::table>("study")->contains("scene")) {
+      diag.error(s.where(), "key 'study.scene' is required: the base scene, a path relative to the study file");
+    }
+    return;
+  }
+  st.scene_written = s.string("scene");
+  fs::path scene = st.scene_written;
+  if (scene.is_relative()) scene = fs::path(st.file).parent_path() / scene;
+  st.scene = scene.lexically_normal().string();
+  std::error_code ec;
+  if (!fs::is_regular_file(scene, ec)) {
+    s.error(diag, "scene", "no scene file " + st.scene + " (the path is relative to the study file)");
+  }
+}
+
+// [[case]]: each entry's name, repeat, unset keys, scene keys and axes.
+void read_cases(Parser& p, const toml::array& entries, Study& st) {
+  std::map<std::string, SourcePos> names;
+  for (const auto& e : entries) {
+    const toml::table& t = *e.as_table();
+    StudyCaseSpec spec;
+    spec.where = p.where(e);
+    if (p.file_name(t, "case", "name", spec.name)) {
+      const auto [it, fresh] = names.emplace(spec.name, p.where(*t.get("name")));
+      if (!fresh) {
+        p.error(p.where(*t.get("name")),
+                "key 'case.name': two cases are named '" + spec.name + "' (the other at " + it->second.str() + ")");
       }
     }
-    if (p.string(*s, "study", "scene", st.scene_written)) {
-      fs::path scene = st.scene_written;
-      if (scene.is_relative()) scene = fs::path(name).parent_path() / scene;
-      st.scene = scene.lexically_normal().string();
-      std::error_code ec;
-      if (!fs::is_regular_file(scene, ec)) {
-        std::string msg = "key 'study.scene': no scene file ";
-        msg.append(st.scene).append(" (the path is relative to the study file)");
-        p.error(p.where(*s->get("scene")), msg);
-      }
-    } else if (!s->contains("scene")) {
-      p.error(p.where(*s), "key 'study.scene' is required: the base scene, a path relative to the study file");
+    spec.settings = p.unsets(t, "case");
+    p.repeat(t, "case", spec.repeat);
+    for (const auto& l : p.leaves(t, "case", {"name", "sweep", "zip", "unset", "repeat"})) {
+      spec.settings.push_back(p.setting(l.key, *l.node));
     }
-  } else if (!root.contains("study")) {
-    SourcePos top;
-    top.file = name;
-    top.line = 1;
-    top.column = 1;
-    p.error(top, "no [study] table: a study needs at least [study] scene = \"BASE_SCENE.toml\"");
+    spec.axes = p.axes(t, "case");
+    st.case_specs.push_back(std::move(spec));
   }
+}
 
-  // [set]
-  if (const toml::table* s = p.table(root, "", "set")) {
-    for (const auto& l : p.leaves(*s, "set")) st.fixed.push_back(p.setting(l.key, *l.node));
-  }
-  st.axes = p.axes(root, "");
-
-  // [[case]]
-  if (const toml::node* c = root.get("case")) {
-    const toml::array* entries = c->as_array();
-    if (!entries || !entries->is_array_of_tables()) {
-      p.error(p.where(*c), "key 'case': expected an array of tables ([[case]]), not " + describe(*c));
-    } else {
-      std::map<std::string, SourcePos> names;
-      for (const auto& e : *entries) {
-        const toml::table& t = *e.as_table();
-        StudyCaseSpec spec;
-        spec.where = p.where(e);
-        if (p.file_name(t, "case", "name", spec.name)) {
-          const auto [it, fresh] = names.emplace(spec.name, p.where(*t.get("name")));
-          if (!fresh) {
-            p.error(p.where(*t.get("name")),
-                    "key 'case.name': two cases are named '" + spec.name + "' (the other at " + it->second.str() + ")");
-          }
-        }
-        spec.settings = p.unsets(t, "case");
-        p.repeat(t, "case", spec.repeat);
-        for (const auto& l : p.leaves(t, "case", {"name", "sweep", "zip", "unset", "repeat"})) spec.settings.push_back(p.setting(l.key, *l.node));
-        spec.axes = p.axes(t, "case");
-        st.case_specs.push_back(std::move(spec));
-      }
+// [[plot]]: each entry checked against study_plot_schema().
+void read_plots(const toml::array& entries, const std::string& file, Study& st, Diagnostics& diag) {
+  const Registry no_plugins;
+  for (const auto& e : entries) {
+    const toml::table& parsed = *e.as_table();
+    const toml::table resolved = validate_table(parsed, study_plot_schema(), "plot", file, no_plugins, diag);
+    const Params t(&resolved, &parsed, "plot", file);
+    StudyPlot plot;
+    plot.where = t.where();
+    if (t.has("name") && check_file_name(t, "name", diag)) plot.name = t.string("name");
+    const std::pair<const char*, std::string*> strings[] = {
+        {"x", &plot.x}, {"y", &plot.y}, {"series", &plot.series}, {"title", &plot.title}};
+    for (const auto& [key, out] : strings) {
+      if (t.has(key)) *out = t.string(key);
     }
+    plot.log_x = t.has("log_x") && t.boolean("log_x");
+    plot.log_y = t.has("log_y") && t.boolean("log_y");
+    st.plots.push_back(std::move(plot));
   }
+}
 
-  // [[plot]]
-  if (const toml::node* n = root.get("plot")) {
-    const toml::array* entries = n->as_array();
-    if (!entries || !entries->is_array_of_tables()) {
-      p.error(p.where(*n), "key 'plot': expected an array of tables ([[plot]]), not " + describe(*n));
-    } else {
-      for (const auto& e : *entries) {
-        const toml::table& t = *e.as_table();
-        p.check_keys(t, "plot", {"name", "x", "y", "series", "title", "log_x", "log_y"});
-        StudyPlot plot;
-        plot.where = p.where(e);
-        p.file_name(t, "plot", "name", plot.name);
-        p.string(t, "plot", "x", plot.x);
-        p.string(t, "plot", "y", plot.y);
-        p.string(t, "plot", "series", plot.series);
-        p.string(t, "plot", "title", plot.title);
-        p.boolean(t, "plot", "log_x", plot.log_x);
-        p.boolean(t, "plot", "log_y", plot.log_y);
-        if (!t.contains("x")) p.error(plot.where, "key 'plot.x' is required: the column on the x axis");
-        if (!t.contains("y")) p.error(plot.where, "key 'plot.y' is required: the column on the y axis");
-        st.plots.push_back(std::move(plot));
-      }
-    }
+// [sheet]: the keys that lay out the contact sheet, and its picture.
+void read_sheet(const Params& s, Study& st, Diagnostics& diag) {
+  st.sheet.requested = true;
+  st.sheet.where = s.where();
+  if (s.has("rows")) st.sheet.rows = s.string("rows");
+  if (s.has("columns")) st.sheet.columns = s.string("columns");
+  if (s.has("image") && check_file_name(s, "image", diag)) st.sheet.image = s.string("image");
+  if (st.sheet.rows.empty() != st.sheet.columns.empty()) {
+    diag.error(st.sheet.where, "[sheet]: give both 'rows' and 'columns' (two keys the study varies), or neither");
   }
+}
 
-  // [sheet]
-  if (const toml::table* s = p.table(root, "", "sheet")) {
-    p.check_keys(*s, "sheet", {"rows", "columns", "image"});
-    st.sheet.requested = true;
-    st.sheet.where = p.where(*s);
-    p.string(*s, "sheet", "rows", st.sheet.rows);
-    p.string(*s, "sheet", "columns", st.sheet.columns);
-    p.file_name(*s, "sheet", "image", st.sheet.image);
-    if (st.sheet.rows.empty() != st.sheet.columns.empty()) {
-      p.error(st.sheet.where, "[sheet]: give both 'rows' and 'columns' (two keys the study varies), or neither");
-    }
-  }
-
-  // Command-line --set: fixed for every case, after [set].
+// Command-line --set: fixed for every case, after [set].
+void add_command_line_sets(const std::vector<std::string>& overrides, Study& st, Diagnostics& diag) {
   for (const auto& text_override : overrides) {
     Override o;
     if (!parse_override(text_override, o, diag)) continue;
@@ -655,15 +604,17 @@ Study load_study_text(const std::string& text, const std::string& name, const st
     w.file = o.unset ? text_override : "--set '" + text_override + "'";
     st.fixed.push_back(StudySetting{o.key, o.value, w, o.unset});
   }
+}
 
-  // Which source varies which key: a key is either fixed or varied, and
-  // varied by one source per case.
+// Which source varies which key: a key is either fixed or varied, and
+// varied by one source per case.
+void check_key_sources(const Study& st, Diagnostics& diag) {
   std::map<std::string, SourcePos> global;  // key -> where [sweep] / [[zip]] gives it
   for (const auto& a : st.axes) {
     for (std::size_t k = 0; k < a.keys.size(); ++k) {
       const SourcePos w = a.points.front()[k].where;
       const auto [it, fresh] = global.emplace(a.keys[k], w);
-      if (!fresh) p.error(w, "key '" + a.keys[k] + "' is swept twice (also at " + it->second.str() + ")");
+      if (!fresh) diag.error(w, "key '" + a.keys[k] + "' is swept twice (also at " + it->second.str() + ")");
     }
   }
   std::map<std::string, SourcePos> varied = global;
@@ -671,12 +622,12 @@ Study load_study_text(const std::string& text, const std::string& name, const st
     std::map<std::string, SourcePos> own;
     auto claim = [&](const std::string& key, const SourcePos& w) {
       if (auto g = global.find(key); g != global.end()) {
-        p.error(w, "key '" + key + "' is set by this case but swept for every case (at " + g->second.str() +
-                       "); a case may set only keys that [sweep] and [[zip]] leave alone");
+        diag.error(w, "key '" + key + "' is set by this case but swept for every case (at " + g->second.str() +
+                          "); a case may set only keys that [sweep] and [[zip]] leave alone");
         return;
       }
       const auto [it, fresh] = own.emplace(key, w);
-      if (!fresh) p.error(w, "key '" + key + "' is given twice in one case (also at " + it->second.str() + ")");
+      if (!fresh) diag.error(w, "key '" + key + "' is given twice in one case (also at " + it->second.str() + ")");
       varied.emplace(key, w);
     };
     for (const auto& s : spec.settings) {
@@ -689,25 +640,26 @@ Study load_study_text(const std::string& text, const std::string& name, const st
   for (const auto& f : st.fixed) {
     if (f.where.from_override()) {
       if (auto v = varied.find(f.key); v != varied.end()) {
-        p.error(f.where, "'" + f.key + "' is varied by the study (at " + v->second.str() +
-                             "); --set fixes keys the study leaves alone");
+        diag.error(f.where, "'" + f.key + "' is varied by the study (at " + v->second.str() +
+                                "); --set fixes keys the study leaves alone");
       }
     } else if (auto g = global.find(f.key); g != global.end()) {
-      p.error(f.where, "key 'set." + f.key + "' is also swept (at " + g->second.str() +
-                           "); a key is either fixed for every case or swept");
+      diag.error(f.where, "key 'set." + f.key + "' is also swept (at " + g->second.str() +
+                              "); a key is either fixed for every case or swept");
     }
   }
+}
 
-  // The key columns: the swept keys in file order, then those the cases set.
+// The key columns: the swept keys in file order, then those the cases set.
+std::vector<std::string> varied_keys(const Study& st) {
+  std::vector<std::string> keys;
+  auto add = [&](const std::string& k) {
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  };
   for (const auto& a : st.axes) {
-    for (const auto& k : a.keys) {
-      if (std::find(st.keys.begin(), st.keys.end(), k) == st.keys.end()) st.keys.push_back(k);
-    }
+    for (const auto& k : a.keys) add(k);
   }
   for (const auto& spec : st.case_specs) {
-    auto add = [&](const std::string& k) {
-      if (std::find(st.keys.begin(), st.keys.end(), k) == st.keys.end()) st.keys.push_back(k);
-    };
     for (const auto& s : spec.settings) {
       if (!s.unset) add(s.key);
     }
@@ -715,26 +667,32 @@ Study load_study_text(const std::string& text, const std::string& name, const st
       for (const auto& k : a.keys) add(k);
     }
   }
-  // color_by names a key the study varies; by default the first of them.
-  if (!st.color_by.empty()) {
-    if (std::find(st.keys.begin(), st.keys.end(), st.color_by) == st.keys.end()) {
-      const toml::node* n = root.get("study")->as_table()->get("color_by");
-      p.error(p.where(*n), "key 'study.color_by': '" + st.color_by + "' is not a key the study varies (it varies: " +
-                               (st.keys.empty() ? std::string("nothing") : join(st.keys, ", ")) + ")");
-    }
-  } else if (!st.keys.empty()) {
-    st.color_by = st.keys.front();
+  return keys;
+}
+
+std::string varied_list(const Study& st) { return st.keys.empty() ? std::string("nothing") : join(st.keys, ", "); }
+
+// color_by names a key the study varies; by default the first of them.
+void check_color_by(const Params& study, Study& st, Diagnostics& diag) {
+  if (st.color_by.empty()) {
+    if (!st.keys.empty()) st.color_by = st.keys.front();
+    return;
   }
-  // Plots and the sheet name columns of the results.
-  auto known_column = [&](const std::string& c) {
-    if (std::find(st.keys.begin(), st.keys.end(), c) != st.keys.end()) return true;
-    const auto& m = study_metric_names();
-    if (std::find(m.begin(), m.end(), c) != m.end()) return true;
-    const bool probe = c.rfind("probe.", 0) == 0 &&
-                       (c.size() > 16 && (c.compare(c.size() - 10, 10, ".ux_rel_l2") == 0 ||
-                                          c.compare(c.size() - 10, 10, ".uy_rel_l2") == 0));
-    return probe;
-  };
+  if (std::find(st.keys.begin(), st.keys.end(), st.color_by) == st.keys.end()) {
+    study.error(diag, "color_by", "'" + st.color_by + "' is not a key the study varies (it varies: " + varied_list(st) + ")");
+  }
+}
+
+bool known_column(const Study& st, const std::string& c) {
+  if (std::find(st.keys.begin(), st.keys.end(), c) != st.keys.end()) return true;
+  const auto& m = study_metric_names();
+  if (std::find(m.begin(), m.end(), c) != m.end()) return true;
+  return c.rfind("probe.", 0) == 0 && (c.size() > 16 && (c.compare(c.size() - 10, 10, ".ux_rel_l2") == 0 ||
+                                                         c.compare(c.size() - 10, 10, ".uy_rel_l2") == 0));
+}
+
+// Plots name columns of the results; each gets a unique file name and a title.
+void check_plots(Study& st, Diagnostics& diag) {
   std::vector<std::string> columns = st.keys;
   for (const auto& m : study_metric_names()) columns.push_back(m);
   std::set<std::string> plot_names;
@@ -744,110 +702,79 @@ Study load_study_text(const std::string& text, const std::string& name, const st
     for (const auto* field : {&plot.x, &plot.y, &plot.series}) {
       const char* which = field == &plot.x ? "x" : field == &plot.y ? "y" : "series";
       if (field->empty()) continue;
-      if (!known_column(*field)) {
+      if (!known_column(st, *field)) {
         std::string msg = "key 'plot.";
         msg.append(which).append("': '").append(*field).append("' is not a column of the results");
         const std::string near = closest_match(*field, columns);
         if (!near.empty()) {
           msg.append(" (did you mean '").append(near).append("'?)");
         } else {
-          msg.append(" (the study varies: ").append(st.keys.empty() ? std::string("nothing") : join(st.keys, ", "));
+          msg.append(" (the study varies: ").append(varied_list(st));
           msg.append("; metrics: wall_seconds, points, bonds, iterations, steps, field_rel_l2, probe.NAME.ux_rel_l2, "
                      "max_damage, crack.length, ...)");
         }
-        p.error(plot.where, msg);
+        diag.error(plot.where, msg);
       } else if (st.mode == StudyMode::Run && is_compare_metric(*field)) {
-        p.error(plot.where, "key 'plot." + std::string(which) + "': '" + *field +
-                                "' is known only to a comparison; set [study] mode = \"compare\"");
+        diag.error(plot.where, "key 'plot." + std::string(which) + "': '" + *field +
+                                   "' is known only to a comparison; set [study] mode = \"compare\"");
       }
     }
     if (plot.name.empty()) plot.name = "plot_" + std::to_string(plot_index);
     plot.name = file_word(plot.name);
     if (plot.name.empty()) plot.name = "plot_" + std::to_string(plot_index);
     if (!plot_names.insert(plot.name).second) {
-      p.error(plot.where, "key 'plot.name': two plots are named '" + plot.name + "'");
+      diag.error(plot.where, "key 'plot.name': two plots are named '" + plot.name + "'");
     }
     if (plot.title.empty()) plot.title = plot.y + " against " + plot.x;
   }
-  const bool sheet_keys = st.sheet.requested && !st.sheet.rows.empty() && !st.sheet.columns.empty();
-  if (sheet_keys) {
-    for (const auto* k : {&st.sheet.rows, &st.sheet.columns}) {
-      if (std::find(st.keys.begin(), st.keys.end(), *k) == st.keys.end()) {
-        std::string msg = "[sheet] ";
-        msg.append(k == &st.sheet.rows ? "rows" : "columns").append(": '").append(*k);
-        msg.append("' is not a key the study varies (it varies: ");
-        msg.append(st.keys.empty() ? std::string("nothing") : join(st.keys, ", ")).append(")");
-        p.error(st.sheet.where, msg);
-      }
-    }
+}
+
+// [sheet] rows and columns name keys the study varies.
+void check_sheet_keys(const Study& st, Diagnostics& diag) {
+  if (!st.sheet.requested || st.sheet.rows.empty() || st.sheet.columns.empty()) return;
+  for (const auto* k : {&st.sheet.rows, &st.sheet.columns}) {
+    if (std::find(st.keys.begin(), st.keys.end(), *k) != st.keys.end()) continue;
+    diag.error(st.sheet.where, std::string("[sheet] ") + (k == &st.sheet.rows ? "rows" : "columns") + ": '" + *k +
+                                   "' is not a key the study varies (it varies: " + varied_list(st) + ")");
   }
+}
+
+}  // namespace
+
+Study load_study(const std::string& path, const std::vector<std::string>& overrides) {
+  return load_study_text(read_input_file(path, "study file"), path, overrides);
+}
+
+Study load_study_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  const toml::table root = parse_toml_text(text, name);
+  Diagnostics diag;
+  const Registry no_plugins;
+  const StudyTables tables{root, validate_table(root, study_file_schema(), "", name, no_plugins, diag), name};
+  Parser p(name, diag);
+  Study st;
+  st.file = name;
+  st.text = text;
+
+  read_study_section(tables, st, diag);
+  if (tables.resolved.contains("set")) {
+    for (const auto& l : p.leaves(*root.get_as<toml::table>("set"), "set")) st.fixed.push_back(p.setting(l.key, *l.node));
+  }
+  st.axes = p.axes_of(tables.resolved.contains("sweep") ? root.get_as<toml::table>("sweep") : nullptr,
+                      tables.resolved.contains("zip") ? root.get("zip") : nullptr, "");
+  if (const toml::array* cases = tables.entries("case")) read_cases(p, *cases, st);
+  if (const toml::array* plots = tables.entries("plot")) read_plots(*plots, name, st, diag);
+  if (const Params sheet = tables.section("sheet"); sheet.valid()) read_sheet(sheet, st, diag);
+  add_command_line_sets(overrides, st, diag);
+
+  check_key_sources(st, diag);
+  st.keys = varied_keys(st);
+  check_color_by(tables.section("study"), st, diag);
+  check_plots(st, diag);
+  check_sheet_keys(st, diag);
   diag.throw_if_errors();
 
-  // Expansion: every case (or the base alone) times the product of the
-  // axes, the last axis fastest.
-  std::vector<StudyCaseSpec> specs = st.case_specs;
-  if (specs.empty()) specs.emplace_back();
-  double total = 0.0;
-  for (const auto& spec : specs) {
-    double n = 1.0;
-    for (const auto& a : st.axes) n *= static_cast<double>(a.points.size());
-    for (const auto& a : spec.axes) n *= static_cast<double>(a.points.size());
-    total += n;
-  }
-  if (total > static_cast<double>(kMaxStudyCases)) {
-    throw InputError(name + ": the study expands to " + format_sig(total, 6) + " runs, more than " +
-                     std::to_string(kMaxStudyCases) + "; split it into smaller studies");
-  }
-  const std::size_t digits = std::max<std::size_t>(3, std::to_string(static_cast<long>(total)).size());
-  for (std::size_t si = 0; si < specs.size(); ++si) {
-    const StudyCaseSpec& spec = specs[si];
-    std::string group;
-    if (!st.case_specs.empty()) group = spec.name.empty() ? "case " + std::to_string(si + 1) : spec.name;
-    std::vector<const StudyAxis*> axes;
-    for (const auto& a : st.axes) axes.push_back(&a);
-    for (const auto& a : spec.axes) axes.push_back(&a);
-    std::vector<std::size_t> at(axes.size(), 0);
-    do {
-      StudyCase c;
-      c.index = static_cast<int>(st.cases.size()) + 1;
-      std::vector<const std::vector<StudySetting>*> combo;
-      for (std::size_t i = 0; i < axes.size(); ++i) combo.push_back(&axes[i]->points[at[i]]);
-      c.settings = st.fixed;
-      for (const auto& s : spec.settings) {
-        c.settings.push_back(s);
-        if (!s.unset) c.values.emplace_back(s.key, s.value);
-      }
-      for (const auto* point : combo) {
-        for (const auto& s : *point) {
-          c.settings.push_back(s);
-          c.values.emplace_back(s.key, s.value);
-        }
-      }
-      c.name = case_name(spec, combo);
-      c.group = group;
-      c.repeat = spec.repeat > 0 ? spec.repeat : st.repeat;
-      std::string number = std::to_string(c.index);
-      if (number.size() < digits) number.insert(0, digits - number.size(), '0');
-      c.folder = "cases/" + number + "_" + c.name;
-      st.cases.push_back(std::move(c));
-    } while (next_combination(at, axes));
-  }
-
-  // The sheet's cells must tell the cases apart.
-  if (sheet_keys) {
-    std::map<std::pair<std::string, std::string>, const StudyCase*> cells;
-    for (const auto& c : st.cases) {
-      const auto cell = std::make_pair(c.value_of(st.sheet.rows), c.value_of(st.sheet.columns));
-      const auto [it, fresh] = cells.emplace(cell, &c);
-      if (!fresh) {
-        p.error(st.sheet.where, "[sheet]: cases " + it->second->folder + " and " + c.folder +
-                                    " fall in the same cell (" + st.sheet.rows + " = " + cell.first + ", " +
-                                    st.sheet.columns + " = " + cell.second +
-                                    "); lay the sheet out by keys that tell every case apart");
-        break;
-      }
-    }
-  }
+  expand_study(st);
+  check_sheet_cells(st, diag);
   diag.throw_if_errors();
   return st;
 }

@@ -44,9 +44,10 @@ struct ParamSpec {
   std::optional<double> min, max;  // numeric range (also bounds every list entry)
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> choices;  // allowed strings (String, StringList)
+  std::string choice_noun;           // "mode": a refusal reads "'x' is not a mode (one of: ...)"
   std::string plugin_kind;           // String: must name a registered plugin of this kind
   std::optional<std::size_t> length;  // exact list length
-  std::shared_ptr<const Schema> nested;  // Table / TableArray
+  std::shared_ptr<const Schema> nested;  // Table / TableArray; none: keys the schema does not know (kept as written)
   bool auto_create = false;  // Table: created with its defaults when absent
 
   // Fluent set-up, so declarations read like a table.
@@ -60,6 +61,10 @@ struct ParamSpec {
   ParamSpec& below(double v) { max = v; max_exclusive = true; return *this; }
   ParamSpec& positive() { return above(0.0); }
   ParamSpec& one_of(std::vector<std::string> c) { choices = std::move(c); return *this; }
+  ParamSpec& one_of(std::vector<std::string> c, std::string noun) {
+    choice_noun = std::move(noun);
+    return one_of(std::move(c));
+  }
   ParamSpec& naming_plugin(std::string kind) { plugin_kind = std::move(kind); return *this; }
   ParamSpec& with_length(std::size_t n) { length = n; return *this; }
 
@@ -92,6 +97,10 @@ class Schema {
   ParamSpec& vec2_list(std::string name) { return add(std::move(name), ParamType::Vec2List); }
   ParamSpec& table(std::string name, Schema nested);
   ParamSpec& table_array(std::string name, Schema nested);
+  // A table (array of tables) whose keys are free, such as a study's scene
+  // keys: checked for its type only, its contents read by their owner.
+  ParamSpec& open_table(std::string name) { return add(std::move(name), ParamType::Table); }
+  ParamSpec& open_table_array(std::string name) { return add(std::move(name), ParamType::TableArray); }
 
   Discriminator& discriminate_by(std::string key, std::string doc);
 

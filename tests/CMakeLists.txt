@@ -1,5 +1,6 @@
 # GoogleTest suite, run by ctest.  Every tests/<area>/*.cpp file joins the
-# one test program; test-only plugin libraries live in tests/plugins/ and
+# one test program, and so does every plugins/<kind>/<name>/test/*.cpp, the
+# tests about that plugin alone; test-only plugin libraries live in tests/plugins/ and
 # are built into build/lib/pdsim/test-plugins/, which only tests load.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -18,7 +19,8 @@ file(GLOB_RECURSE PDSIM_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/robustness/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp
+     ${PROJECT_SOURCE_DIR}/plugins/*/*/test/*.cpp)
 add_executable(pdsim_tests ${PDSIM_TEST_SOURCES})
 target_include_directories(pdsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdsim_tests PRIVATE pdsim_framework GTest::gtest_main nlohmann_json::nlohmann_json ${VTK_LIBRARIES})

@@ -244,7 +244,7 @@ TEST(OsbCubic, TestVectorsOfTheorySection12) {
 // Hard case of theory.md §3.2: copper's A = 3.21 > 3 gives b1 < 0.  check and run
 // exit 2 with a message naming A, b(0) and what to do; A = 2.99 runs.
 // The paper's form (harmonics = "off"; "auto" adds cubic harmonics instead,
-// tests/physics/cubic_harmonics_test.cpp).
+// plugins/materials/osb_cubic/test/cubic_harmonics_test.cpp).
 TEST(OsbCubic, ZenerRatioAboveThreeIsRefusedWithAnExplanation) {
   const std::string cu = "C11 = 168.4e9\nC12 = 121.4e9\nC44 = 75.4e9\ndensity = 8960.0\nharmonics = \"off\"\n";
   try {

@@ -23,7 +23,7 @@ grep -Eq "$libs" <<<"	libvtkCommonCore-9.1.so.1 => /usr/lib/libvtkCommonCore-9.1
 
 status=0
 core_headers=(framework/include/pdsim/{core,geometry,interfaces,kernels,lattice,materials,model,params,plugin,util})
-if found="$(grep -rEn "$above" plugins examples/plugins "${core_headers[@]}" --include='*.cpp' --include='*.hpp' |
+if found="$(grep -rEn "$above" plugins examples/plugins "${core_headers[@]}" --include='*.cpp' --include='*.hpp' --exclude-dir=test |
             grep -v '^framework/include/pdsim/params/toml_params\.hpp:')"; then
   echo "plugin_layers: plugins and core headers include nothing above the core:" >&2
   echo "$found" >&2

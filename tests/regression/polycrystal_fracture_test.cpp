@@ -138,6 +138,50 @@ TEST(PolycrystalFracture, IntergranularShareIsHigherAtGbcHalfThanAtGbcTwo) {
   EXPECT_LT(s.intergranular_fraction, neutral) << "GBC 2: boundaries break less often than their share";
 }
 
+// The share result on one microstructure could be luck of the seed (the
+// audit of docs/results/dynamic/): it must hold on each seed of a small
+// ensemble, three Voronoi microstructures of 16 grains.
+TEST(PolycrystalFracture, IntergranularShareIsHigherAtGbcHalfOnEverySeed) {
+  for (const int seed : {1, 2, 3}) {
+    const std::string s = "microstructure.seed=" + std::to_string(seed);
+    Ran weak = run(300, {"microstructure.grain_boundary_coefficient=0.5", s});
+    Ran strong = run(300, {"microstructure.grain_boundary_coefficient=2.0", s});
+    ASSERT_EQ(weak.code, 0) << s;
+    ASSERT_EQ(strong.code, 0) << s;
+    ASSERT_GT(weak.crack().broken_bonds, 100u) << s;
+    ASSERT_GT(strong.crack().broken_bonds, 100u) << s;
+    EXPECT_GT(weak.crack().intergranular_fraction, strong.crack().intergranular_fraction) << s;
+  }
+}
+
+// The audit's complaint: after the two edge cracks link, the old average
+// speed (length at the end over time since initiation) read 1743 m/s at
+// 2 us and 992 m/s at 3 us for one plate.  The speed now ends at the sample
+// before link-up (theory.md §10), so two runs of the same plate that stop at
+// different times after the link-up give bitwise the same speed and link-up
+// time.  The samples are fixed (energy_every = 2) so that both runs see the
+// same ones.  At GBC 1 the two cracks grow from the tips and meet near the
+// centre within 3 us (at GBC 0.5 the crack from one tip runs along
+// boundaries to the opposite edge instead, and nothing links).
+TEST(PolycrystalFracture, SpeedBeforeLinkUpDoesNotDependOnWhenTheRunStops) {
+  const std::vector<std::string> sampled{"microstructure.grain_boundary_coefficient=1.0", "output.energy_every=2"};
+  Ran shorter = run(300, sampled);
+  Ran longer = run(400, sampled);
+  const CrackSummary& a = shorter.crack();
+  const CrackSummary& b = longer.crack();
+  ASSERT_TRUE(a.initiated);
+  ASSERT_GE(a.link_up_time, 0.0) << "the two edge cracks must link within 3 us at GBC 1";
+  EXPECT_GT(a.link_up_time, a.initiation_time);
+  EXPECT_EQ(a.link_up_time, b.link_up_time);
+  EXPECT_EQ(a.average_speed, b.average_speed);
+  EXPECT_GT(a.average_speed, 0.0);
+  // Below the shear-wave speed sqrt(C44 / rho) = 3846 m/s of the crystal:
+  // a crack's speed, not the jump of joining.
+  EXPECT_LT(a.average_speed, 3846.0);
+  // The lengths do differ: the crack goes on growing after link-up.
+  EXPECT_GE(b.length, a.length);
+}
+
 // The same seed gives the same grains, orientations and crack, bit for bit,
 // on one thread or two (the model's blocks make results independent of the
 // thread count); another seed gives another microstructure, so the check is

@@ -64,6 +64,21 @@ CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(thresh
   }
   for (const auto& crack : m.body.cracks()) origins_.push_back(crack.to);
   for (const auto& cut : m.body.cutouts()) origins_.push_back(cut.shape->root());
+  // Anchors: a point of the zone belongs to the pre-crack or cut-out it
+  // lies at (roots in the order of origins_), and so does a point within
+  // 1.5 dx of a root.  Cracks touching two anchors' roots have linked.
+  anchor_.assign(g.cells(), -1);
+  const std::size_t ncracks = m.body.cracks().size();
+  for (auto c : m.points) {
+    const Vec2 p = g.position(c);
+    for (std::size_t r = 0; r < origins_.size() && anchor_[c] < 0; ++r) {
+      const bool at_feature =
+          initial_zone_[c] &&
+          (r < ncracks ? distance_to_segment(p, m.body.cracks()[r].from, m.body.cracks()[r].to) <= reach
+                       : m.body.cutouts()[r - ncracks].shape->distance_to_boundary(p) <= reach);
+      if (at_feature || norm(p - origins_[r]) <= 1.5 * g.dx()) anchor_[c] = static_cast<int>(r);
+    }
+  }
   alive_seen_ = alive_bonds(m);
 }
 
@@ -89,20 +104,22 @@ void CrackTracker::watch(const Model& m, double t) {
   find_initiation(m, m.damage_index(), t);
 }
 
-void CrackTracker::observe(const Model& m, double t) {
+// The connected crack: cracked points connected (8 neighbours) to the
+// initial zone or to a root.  Seeds: cracked points within 1.5 dx of a
+// point of the zone or of a root.  The length: the largest distance from a
+// root to a connected cracked point outside the initial zone.  The zone's
+// own points (the faces of a pre-crack, cracked from t = 0, or the rim of a
+// notch) connect the set but are the notch, not the crack: counted, the
+// points of a pre-crack's mouth would add its length (0.4 mm in s43) from
+// the first step on.
+CrackTracker::Connected CrackTracker::connected_crack(const Model& m, const std::vector<double>& phi) const {
   const Grid& g = m.grid;
-  const auto phi = m.damage_index();
-  find_initiation(m, phi, t);
-  if (initiation_time_ < 0) {
-    rows_.push_back({t, 0.0, std::nan(""), std::nan("")});
-    return;
-  }
-  // Cracked points connected (8 neighbours) to the initial zone or to a
-  // root.  Seeds: cracked points within 1.5 dx of a point of the zone or of
-  // a root.
   std::vector<Vec2> roots = origins_;
   if (roots.empty()) roots.push_back(first_point_);
-  std::vector<unsigned char> seen(g.cells(), 0);
+  Connected out;
+  out.cells.assign(g.cells(), 0);
+  out.tip = {std::nan(""), std::nan("")};
+  std::vector<unsigned char>& seen = out.cells;
   std::vector<std::ptrdiff_t> stack;
   for (auto c : m.points) {
     if (phi[c] < threshold_) continue;
@@ -121,14 +138,6 @@ void CrackTracker::observe(const Model& m, double t) {
       }
     }
   }
-  // The length: the largest distance from a root to a connected cracked
-  // point outside the initial zone.  The zone's own points (the faces of a
-  // pre-crack, cracked from t = 0, or the rim of a notch) connect the set
-  // but are the notch, not the crack: counted, the points of a pre-crack's
-  // mouth would add its length (0.4 mm in s43) from the first step on.
-  double length = 0.0;
-  Vec2 tip{std::nan(""), std::nan("")};
-  bool reached_boundary = false;
   const Shape& outer = m.body.outer();
   while (!stack.empty()) {
     const auto c = stack.back();
@@ -137,11 +146,11 @@ void CrackTracker::observe(const Model& m, double t) {
     if (!initial_zone_[c]) {
       double d = std::numeric_limits<double>::infinity();
       for (const auto& r : roots) d = std::min(d, norm(p - r));
-      if (d > length) {
-        length = d;
-        tip = p;
+      if (d > out.length) {
+        out.length = d;
+        out.tip = p;
       }
-      if (outer.distance_to_boundary(p) <= 1.5 * g.dx()) reached_boundary = true;
+      if (outer.distance_to_boundary(p) <= 1.5 * g.dx()) out.reached_boundary = true;
     }
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
@@ -153,11 +162,50 @@ void CrackTracker::observe(const Model& m, double t) {
       }
     }
   }
-  if (reached_boundary && boundary_time_ < 0) {
-    boundary_time_ = t;
-    boundary_length_ = length;
+  // Only the connected points outside the zone are the crack.
+  for (std::size_t c = 0; c < seen.size(); ++c) seen[c] = seen[c] && !initial_zone_[c];
+  return out;
+}
+
+// Link-up and separate pieces on this sample (crack_analysis.hpp).
+void CrackTracker::observe_pieces(const Model& m, const std::vector<double>& phi, double t) {
+  const Grid& g = m.grid;
+  std::vector<unsigned char> cracked(g.cells(), 0);
+  for (auto c : m.points) cracked[c] = phi[c] >= threshold_;
+  const CrackPieces pieces = crack_pieces(g, cracked);
+  const auto roots = roots_of_pieces(g, pieces, anchor_);
+  if (link_time_ < 0 && cracks_linked(roots)) {
+    link_time_ = t;
+    if (!rows_.empty() && rows_.back().time >= initiation_time_) {
+      pre_link_time_ = rows_.back().time;
+      pre_link_length_ = rows_.back().length;
+    } else {  // linked on the sample it initiated
+      pre_link_time_ = t;
+      pre_link_length_ = 0.0;
+    }
   }
-  rows_.push_back({t, length, tip.x, tip.y});
+  separate_ = separate_pieces(g, pieces, roots, near_zone_, 2.0 * g.dx());
+}
+
+void CrackTracker::observe(const Model& m, double t) {
+  const auto phi = m.damage_index();
+  find_initiation(m, phi, t);
+  if (initiation_time_ < 0) {
+    rows_.push_back({t, 0.0, std::nan(""), std::nan("")});
+    return;
+  }
+  const Connected crack = connected_crack(m, phi);
+  if (crack.reached_boundary && boundary_time_ < 0) {
+    boundary_time_ = t;
+    boundary_length_ = crack.length;
+  }
+  observe_pieces(m, phi, t);
+  rows_.push_back({t, crack.length, crack.tip.x, crack.tip.y});
+}
+
+Centreline CrackTracker::centreline(const Model& m) const {
+  if (initiation_time_ < 0) return {};
+  return crack_centreline(m.grid, connected_crack(m, m.damage_index()).cells);
 }
 
 void CrackTracker::fill(CrackSummary& s, const Model& m) const {
@@ -169,12 +217,39 @@ void CrackTracker::fill(CrackSummary& s, const Model& m) const {
     s.tip_y = rows_.back().tip_y;
   }
   if (s.initiated && !rows_.empty()) {
-    const double t_end = boundary_time_ >= 0 ? boundary_time_ : rows_.back().time;
-    const double len = boundary_time_ >= 0 ? boundary_length_ : s.length;
+    // The speed ends at the first of: link-up (the sample before it, since
+    // after two cracks join the length jumps and then depends on when the
+    // run stops), reaching the boundary, the end of the run.
+    double t_end = rows_.back().time, len = s.length;
+    if (boundary_time_ >= 0) {
+      t_end = boundary_time_;
+      len = boundary_length_;
+    }
+    if (link_time_ >= 0 && (boundary_time_ < 0 || link_time_ <= boundary_time_)) {
+      t_end = pre_link_time_;
+      len = pre_link_length_;
+    }
     // A crack that grew between two samples has grown for at least a step:
     // its speed is never 0 (issue 18, item 6).
     const double span = std::max(t_end - initiation_time_, step_);
     s.average_speed = len > 0.0 && span > 0.0 ? len / span : 0.0;
+  }
+  s.link_up_time = link_time_;
+  s.separate_pieces = separate_.count;
+  if (s.initiated) {
+    const auto phi = m.damage_index();
+    const Connected crack = connected_crack(m, phi);
+    const Centreline line = crack_centreline(m.grid, crack.cells);
+    std::vector<Vec2> roots = origins_;
+    if (roots.empty()) roots.push_back(first_point_);
+    double ref = 0.0;
+    for (const auto& r : roots) ref += line.rows_along_y ? r.x : r.y;
+    s.path_deviation = centreline_deviation(line, ref / static_cast<double>(roots.size()));
+    std::vector<unsigned char> cracked(m.grid.cells(), 0);
+    for (auto c : m.points) cracked[c] = phi[c] >= threshold_;
+    const auto b = boundary_misorientation(m.grid, m.grain, m.orientation_deg, cracked, crack.cells, m.context.horizon);
+    if (b.zone_faces) s.boundary_misorientation_zone = b.zone_mean;
+    if (b.cracked_faces) s.boundary_misorientation_cracked = b.cracked_mean;
   }
   std::size_t broken = 0, inter = 0;
   m.broken_bond_counts(broken, inter);
@@ -190,6 +265,10 @@ void CrackTracker::save(std::ostream& out) const {
   put(out, alive_seen_);
   put(out, last_time_);
   put(out, step_);
+  put(out, link_time_);
+  put(out, pre_link_time_);
+  put(out, pre_link_length_);
+  put(out, separate_);
   const std::size_t n = rows_.size();
   put(out, n);
   for (const auto& r : rows_) put(out, r);
@@ -203,6 +282,10 @@ void CrackTracker::load(std::istream& in) {
   get(in, alive_seen_);
   get(in, last_time_);
   get(in, step_);
+  get(in, link_time_);
+  get(in, pre_link_time_);
+  get(in, pre_link_length_);
+  get(in, separate_);
   std::size_t n = 0;
   get(in, n);
   rows_.resize(n);

@@ -137,6 +137,17 @@ void OutputWriter::write_crack(const std::vector<CrackRow>& rows) const {
   write_file_atomic(dir_ / "crack.csv", os.str());
 }
 
+void OutputWriter::write_crack_path(const Centreline& line) const {
+  std::ostringstream os;
+  // x per row for a crack that runs along y, y per column otherwise.
+  os << (line.rows_along_y ? "y,x_centre,x_low,x_high,points\n" : "x,y_centre,y_low,y_high,points\n");
+  for (const auto& r : line.rows) {
+    os << format_real(r.at) << ',' << format_real(r.centre) << ',' << format_real(r.low) << ',' << format_real(r.high)
+       << ',' << r.points << '\n';
+  }
+  write_file_atomic(dir_ / "crack_path.csv", os.str());
+}
+
 void OutputWriter::write_damage_picture(const Model& m, const std::string& title) const {
   if (!output_.boolean("picture") || !m.bonds.has_bond_state) return;
   const auto phi = m.damage_index();

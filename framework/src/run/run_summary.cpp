@@ -51,6 +51,12 @@ std::string summary_json(const RunSummary& s) {
     c["intergranular_fraction"] = s.crack.intergranular_fraction;
     c["broken_bonds"] = s.crack.broken_bonds;
     c["tip"] = {s.crack.tip_x, s.crack.tip_y};
+    auto or_null = [](double v) { return v >= 0.0 ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+    c["link_up_time"] = or_null(s.crack.link_up_time);
+    c["separate_pieces"] = s.crack.separate_pieces;
+    c["path_deviation"] = s.crack.path_deviation;
+    c["boundary_misorientation_zone"] = or_null(s.crack.boundary_misorientation_zone);
+    c["boundary_misorientation_cracked"] = or_null(s.crack.boundary_misorientation_cracked);
     j["crack"] = c;
   }
   j["memory"] = {{"point_field_bytes", s.point_field_bytes},

@@ -189,7 +189,10 @@ int Simulation::run() {
     output_->write_probes(*model_);
     if (model_->dynamic()) {
       output_->write_energy(*model_, energy_rows_);
-      if (crack_) output_->write_crack(crack_->rows());
+      if (crack_) {
+        output_->write_crack(crack_->rows());
+        output_->write_crack_path(crack_->centreline(*model_));
+      }
       output_->write_damage_picture(*model_, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
     }
   }

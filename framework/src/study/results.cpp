@@ -128,6 +128,11 @@ bool read_case_outputs(const fs::path& dir, CaseResult& r) {
     take(m, "crack.average_speed", c, "average_speed");
     take(m, "crack.length", c, "length");
     take(m, "crack.intergranular_fraction", c, "intergranular_fraction");
+    take(m, "crack.link_up_time", c, "link_up_time");
+    take(m, "crack.separate_pieces", c, "separate_pieces");
+    take(m, "crack.path_deviation", c, "path_deviation");
+    take(m, "crack.boundary_misorientation_zone", c, "boundary_misorientation_zone");
+    take(m, "crack.boundary_misorientation_cracked", c, "boundary_misorientation_cracked");
   }
   if (const auto c = read_json(dir / "compare.json"); c && c->is_object()) {
     take(m, "field_rel_l2", *c, "field_rel_l2");
@@ -207,7 +212,9 @@ ResultTable results_table(const Study& study, const std::vector<CaseResult>& res
   }
   if (any("crack.length")) {
     for (const char* c : {"max_damage", "crack.initiation_time", "crack.average_speed", "crack.length",
-                          "crack.intergranular_fraction"}) {
+                          "crack.intergranular_fraction", "crack.link_up_time", "crack.separate_pieces",
+                          "crack.path_deviation", "crack.boundary_misorientation_zone",
+                          "crack.boundary_misorientation_cracked"}) {
       t.columns.emplace_back(c);
     }
   }

@@ -49,7 +49,9 @@ const std::vector<std::string>& study_metric_names() {
       "case", "name", "group", "status", "wall_seconds", "wall_seconds_min", "wall_seconds_max", "repeats",
       "points", "bonds", "iterations", "converged", "residual", "steps", "time", "field_rel_l2", "max_abs_error",
       "discretisation_rel_l2", "reference_wall_seconds", "dofs", "max_damage", "crack.initiation_time",
-      "crack.average_speed", "crack.length", "crack.intergranular_fraction"};
+      "crack.average_speed", "crack.length", "crack.intergranular_fraction", "crack.link_up_time",
+      "crack.separate_pieces", "crack.path_deviation", "crack.boundary_misorientation_zone",
+      "crack.boundary_misorientation_cracked"};
   return names;
 }
 

@@ -10,14 +10,19 @@
 //   through cracked points of any kind) to a root or to a point of the
 //   initial zone, whatever that point's damage (seeds: cracked points
 //   within 1.5 dx of a root or of a zone point);
-// - average speed: the length at the end, or when the crack first reaches
-//   the outer boundary, over the time since initiation (at least one step).
-// Initiation is found on the step it happens (watch); the length and the
-// boundary are sampled (observe, the rows of crack.csv).
+// - average speed: the length at the end, when the crack first reaches
+//   the outer boundary, or at the last sample before cracks from two roots
+//   link up (whichever comes first), over the time since initiation (at
+//   least one step);
+// - link-up, separate pieces, centreline and the misorientation of the
+//   boundaries in the process zone: crack_analysis.hpp.
+// Initiation is found on the step it happens (watch); the length, the
+// boundary and the link-up are sampled (observe, the rows of crack.csv).
 #include <iosfwd>
 #include <vector>
 
 #include "pdsim/model/model.hpp"
+#include "pdsim/run/crack_analysis.hpp"
 #include "pdsim/run/run_summary.hpp"
 
 namespace pdsim {
@@ -36,6 +41,8 @@ class CrackTracker {
   // whatever the sampling interval.  Cheap on the other steps.
   void watch(const Model& model, double t);
   void fill(CrackSummary& s, const Model& model) const;
+  // The centreline of the connected crack in the model's damage field now.
+  Centreline centreline(const Model& model) const;
   const std::vector<CrackRow>& rows() const { return rows_; }
   const std::vector<Vec2>& origins() const { return origins_; }
 
@@ -47,6 +54,7 @@ class CrackTracker {
   std::vector<unsigned char> initial_zone_;  // per cell
   std::vector<unsigned char> near_zone_;     // per cell: within 1.5 dx of the zone
   std::vector<Vec2> origins_;
+  std::vector<int> anchor_;                  // per cell: the root whose notch or tip it lies at (-1: none)
   std::vector<CrackRow> rows_;
   double initiation_time_ = -1.0;
   double boundary_time_ = -1.0;
@@ -55,7 +63,20 @@ class CrackTracker {
   std::size_t alive_seen_ = 0;  // alive bonds when the damage was last looked at
   double last_time_ = 0.0;      // time of the last watched step
   double step_ = 0.0;           // its step length
+  double link_time_ = -1.0;     // first sample with cracks from two roots joined
+  double pre_link_time_ = -1.0, pre_link_length_ = 0.0;  // the sample before it
+  SeparatePieces separate_{};   // at the last sample
   void find_initiation(const Model& model, const std::vector<double>& phi, double t);
+  // The connected crack of theory.md §14: per cell, 1 for a cracked point
+  // connected to a root or to the initial zone; its length and tip.
+  struct Connected {
+    std::vector<unsigned char> cells;
+    double length = 0.0;
+    Vec2 tip{};
+    bool reached_boundary = false;
+  };
+  Connected connected_crack(const Model& model, const std::vector<double>& phi) const;
+  void observe_pieces(const Model& model, const std::vector<double>& phi, double t);
 };
 
 }  // namespace pdsim

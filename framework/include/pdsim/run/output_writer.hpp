@@ -28,6 +28,8 @@ class OutputWriter {
   void write_probes(const Model& m);
   void write_energy(const Model& m, const std::vector<EnergyRow>& rows) const;
   void write_crack(const std::vector<struct CrackRow>& rows) const;
+  // crack_path.csv: the connected crack's centreline at the end of the run.
+  void write_crack_path(const struct Centreline& line) const;
   void write_damage_picture(const Model& m, const std::string& title) const;
   PvdSeries& series() { return pvd_; }
 

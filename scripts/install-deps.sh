@@ -13,6 +13,7 @@ packages=(
   libnanoflann-dev                    # nearest-seed search of the Voronoi generator
   libgtest-dev libbenchmark-dev       # tests and benchmarks
   gnuplot-nox                         # plots of study reports
+  python3 python3-pytest              # the study scripts and their tests (tests/scripts/)
   clang libclang-rt-14-dev            # the libFuzzer scene fuzzer
 )
 

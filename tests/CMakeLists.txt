@@ -53,3 +53,21 @@ if(PDSIM_CCX AND PDSIM_PYTHON3)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/calculix_reference_test.sh $<TARGET_FILE:pdsim>
                    ${PROJECT_SOURCE_DIR})
 endif()
+
+# Tests of the Python scripts (tests/scripts/, pytest): Debian's python3
+# first, since a python3 earlier on PATH (pyenv, a virtualenv) may lack
+# pytest.  Not registered where no python3 with pytest is found.
+find_program(PDSIM_PYTEST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PDSIM_PYTEST_PYTHON)
+  find_program(PDSIM_PYTEST_PYTHON python3)
+endif()
+if(PDSIM_PYTEST_PYTHON)
+  execute_process(COMMAND ${PDSIM_PYTEST_PYTHON} -c "import pytest" RESULT_VARIABLE pdsim_no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(pdsim_no_pytest EQUAL 0)
+    # From PDSIM_SOURCE_DIR when set (scripts/test.sh: a bare copy of the
+    # tracked files), as the GoogleTest suite reads its data.
+    add_test(NAME Scripts.EnsembleStats
+             COMMAND bash -c "exec '${PDSIM_PYTEST_PYTHON}' -m pytest -q -p no:cacheprovider \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/scripts/test_ensemble_stats.py\"")
+  endif()
+endif()

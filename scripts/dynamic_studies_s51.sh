@@ -6,6 +6,10 @@
 #   s51_notches      3 shapes x 3 sizes x 4 orientations (Figs. 16-20)
 #   s51_notches_m4   its b = 1 mm cases at the scene's own m = 4
 #   bb_vs_osb_s51    bb_cubic against osb_cubic, plane stress and strain
+# and, named on the command line only (they cost 20 CPU-minutes to 3 CPU-hours):
+#   s51_notches_m6       the 36 cases at m = 6, delta = 0.3 mm
+#   s51_notches_m6_asym  the same with a 1e-3 load asymmetry
+#   s51_notches_m6_fine  the 36 cases at m = 6, delta = 0.15 mm
 # into docs/results/dynamic/<study>/, and keeps each study's report.md,
 # results.csv, plots and contact sheet, plus per case the small files the
 # report links to (damage.png, summary.json, crack.csv, case.json,

@@ -43,6 +43,6 @@ sys.exit(rc)
 PY
   find "$out/cases" -type f ! -name damage.png ! -name summary.json ! -name crack.csv ! -name crack_path.csv \
     ! -name case.json ! -name resolved.toml -delete
-  python3 scripts/ensemble_stats.py "$out" "share/studies/${s}_claims.toml"
+  python3 scripts/ensemble_stats.py "$out" "share/studies/claims/${s}.toml"
 done
 [[ "$status" -le 1 ]] && exit 0 || exit "$status"

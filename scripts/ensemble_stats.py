@@ -5,7 +5,7 @@
 
 STUDY_DIR is a study's output directory (results.csv, cases/<n>_<name>/
 crack.csv); CLAIMS.toml lists the claims to judge (share/studies/
-*_claims.toml).  Writes STUDY_DIR/ensemble.md (or --out): for every group
+claims/*.toml).  Writes STUDY_DIR/ensemble.md (or --out): for every group
 of cases that differ only in the seed key, the mean and the 95 % Student-t
 interval of each metric; then every claim with its verdict:
 

@@ -15,6 +15,7 @@ packages=(
   gnuplot-nox                         # plots of study reports
   python3 python3-pytest              # the study scripts and their tests (tests/scripts/)
   clang libclang-rt-14-dev            # the libFuzzer scene fuzzer
+  clang-format                        # one C++ style (.clang-format, scripts/format_check.sh)
 )
 
 missing=()

@@ -206,7 +206,7 @@ TEST(OsbCubic, IsotropicLimitReproducesOsbIsotropic) {
 // theory.md §12's test vectors (plane stress).
 TEST(OsbCubic, TestVectorsOfTheorySection12) {
   const double ones[2] = {1, 1};
-  auto b_of = [&](const Material& m, double psi) { return m.bond_constant(psi, 0, 0, ones); };
+  auto b_of = [&](const Material& m, double psi) { return m.bond_constant(psi, 0.0 /* osb_cubic: no length dependence */, 0, 0, ones); };
   {  // alpha-Fe, h = 0.1 um, delta = 0.6 um
     auto m = model_from_text(plate("osb_cubic", kFe, 0.0, 1e-7, 6.0, 1e-7, 14));
     const auto& mat = *m->material;
@@ -288,14 +288,14 @@ TEST(BbCubic, PureShearEnergyIsHalfQ12GammaSquared) {
   for (int i = 0; i < kPoints; ++i) {
     const double phi = 2 * std::numbers::pi * i / kPoints;
     const double s = g * std::cos(phi) * std::sin(phi);
-    type1 += m->material->bond_constant(phi, 0, 0, zero_type2) * s * s;
+    type1 += m->material->bond_constant(phi, delta, 0, 0, zero_type2) * s * s;
   }
   type1 *= 2 * std::numbers::pi / kPoints * h * std::pow(delta, 3) / 12.0;
   // Type-2 part: 1/4 sum c2 w s^2 |xi| over the Type-2 bonds of the stencil.
   double type2 = 0.0;
   for (int o = 0; o < st.size(); ++o) {
-    const double c2 = m->material->bond_constant(st.phi[o], 0, 0, ones) -
-                      m->material->bond_constant(st.phi[o], 0, 0, zero_type2);
+    const double c2 = m->material->bond_constant(st.phi[o], st.length[o], 0, 0, ones) -
+                      m->material->bond_constant(st.phi[o], st.length[o], 0, 0, zero_type2);
     const double s = g * st.nx[o] * st.ny[o];
     type2 += 0.25 * c2 * st.weight[o] * s * s * st.length[o];
   }
@@ -320,11 +320,11 @@ TEST(BbCubic, FittedLoadingsAreExact) {
     for (int i = 0; i < kPoints; ++i) {
       const double phi = 2 * std::numbers::pi * i / kPoints, nx = std::cos(phi), ny = std::sin(phi);
       const double s = e.e11 * nx * nx + e.e22 * ny * ny;
-      w += m->material->bond_constant(phi, 0, 0, t1) * s * s;
+      w += m->material->bond_constant(phi, delta, 0, 0, t1) * s * s;
     }
     w *= 2 * std::numbers::pi / kPoints * h * std::pow(delta, 3) / 12.0;
     for (int o = 0; o < st.size(); ++o) {
-      const double c2 = m->material->bond_constant(st.phi[o], 0, 0, ones) - m->material->bond_constant(st.phi[o], 0, 0, t1);
+      const double c2 = m->material->bond_constant(st.phi[o], st.length[o], 0, 0, ones) - m->material->bond_constant(st.phi[o], st.length[o], 0, 0, t1);
       const double s = e.e11 * st.nx[o] * st.nx[o] + e.e22 * st.ny[o] * st.ny[o];
       w += 0.25 * c2 * st.weight[o] * s * s * st.length[o];
     }

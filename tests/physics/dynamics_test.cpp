@@ -197,7 +197,7 @@ TEST(Dynamics, BondBasedCriticalStretchReleasesGc) {
     auto m = model_from_text(text);
     const Stencil& st = m->bonds.stencil;
     const double ones[1] = {1.0};
-    const double c = m->material->bond_constant(0.0, 0, 0, ones), s0 = m->material->critical_stretch(0.0, 0, 0);
+    const double c = m->material->bond_constant(0.0, m->context.horizon, 0, 0, ones), s0 = m->material->critical_stretch(0.0, 0, 0);
     const double dx = m->grid.dx(), h = m->context.thickness, V = dx * dx * h;
     // Bonds of offset (di, dj), di > 0, cross a vertical line di times per row.
     double energy_per_row = 0.0;

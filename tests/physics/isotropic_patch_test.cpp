@@ -76,13 +76,8 @@ TEST_P(IsotropicPatch, ForceVanishesForLinearFields) {
   const auto interior = interior_points(*m, 3 * m->bonds.stencil.radius);
   ASSERT_GT(interior.size(), 100u);
   for (const auto& e : patch_strains(1e-4)) {
-    apply_strain(*m, e, {0.025, 0.025});
-    m->internal_force(false);
-    double fmax = 0.0, fin = 0.0;
-    for (auto c : m->points) fmax = std::max(fmax, std::hypot(m->fields.fx[c], m->fields.fy[c]));
-    for (auto c : interior) fin = std::max(fin, std::hypot(m->fields.fx[c], m->fields.fy[c]));
-    ASSERT_GT(fmax, 0.0);
-    EXPECT_LT(fin / fmax, 1e-10) << "strain " << e.e11 << " " << e.e22 << " " << e.g12;
+    EXPECT_LT(interior_force_ratio(*m, interior, e, {0.025, 0.025}), 1e-10)
+        << "strain " << e.e11 << " " << e.e22 << " " << e.g12;
   }
 }
 
@@ -151,7 +146,7 @@ TEST_P(IsotropicPatch, EdgeFactorsRestoreUniaxialEnergy) {
   const Stiffness R = m->material->stiffness(0);
   const double delta = m->context.horizon, a = state_a(*m->material);
   const double one = 1.0;
-  const double b = m->material->bond_constant(0.0, 0, 0, &one);
+  const double b = m->material->bond_constant(0.0, delta, 0, 0, std::span(&one, 1));
   for (const Strain& e : {Strain{1e-6, 0, 0}, Strain{0, 1e-6, 0}}) {
     double worst = 0.0;
     for (auto k : m->points) {

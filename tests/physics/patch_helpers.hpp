@@ -1,6 +1,7 @@
 #pragma once
 // Homogeneous strain fields for patch tests, and the continuum energy
 // 1/2 eps . R . eps they must reproduce (theory.md §2, Voigt with engineering shear).
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -49,6 +50,18 @@ inline std::vector<std::ptrdiff_t> interior_points(const Model& m, int reach) {
   return out;
 }
 
+// The largest force on the given points over the largest on any point, for
+// the linear field eps . (x - centre): 0 where the model is in equilibrium.
+inline double interior_force_ratio(Model& m, const std::vector<std::ptrdiff_t>& interior, const Strain& e,
+                                   Vec2 centre) {
+  apply_strain(m, e, centre);
+  m.internal_force(false);
+  double fmax = 0.0, fin = 0.0;
+  for (auto c : m.points) fmax = std::max(fmax, std::hypot(m.fields.fx[c], m.fields.fy[c]));
+  for (auto c : interior) fin = std::max(fin, std::hypot(m.fields.fx[c], m.fields.fy[c]));
+  return fmax > 0.0 ? fin / fmax : 1.0;
+}
+
 inline std::vector<Strain> patch_strains(double z) {
   return {{z, 0, 0}, {0, z, 0}, {0, 0, z}, {z, z, 0}, {0.37 * z, -0.81 * z, 0.53 * z}};
 }
@@ -71,7 +84,7 @@ inline double continuum_pd_energy(const Material& mat, const Strain& e, double h
     const double phi = 2.0 * 3.14159265358979323846 * i / kPoints;
     const double nx = std::cos(phi), ny = std::sin(phi);
     const double s = e.e11 * nx * nx + e.e22 * ny * ny + e.g12 * nx * ny;
-    integral += mat.bond_constant(phi, grain, grain, ones) * s * s;
+    integral += mat.bond_constant(phi, delta, grain, grain, ones) * s * s;
   }
   integral *= 2.0 * 3.14159265358979323846 / kPoints;
   if (mat.uses_dilatation()) {

@@ -16,13 +16,25 @@ std::size_t Fields::bytes() const {
 }
 
 std::size_t BondCoefficients::bytes() const {
-  return sizeof(double) * (table_gd.size() + table_cb.size() + table_ecrit.size() + gd.size() + cb.size() + ecrit.size());
+  std::size_t n = 0;
+  for (int c = 0; c < kChannelCount; ++c) n += table[c].size() + shallow[c].size();
+  return sizeof(double) * n;
+}
+
+const char* channel_name(Channel c) {
+  switch (c) {
+    case Channel::Stiffness: return "stiffness";
+    case Channel::Dilatation: return "dilatation";
+    case Channel::CriticalExtension: return "critical_extension";
+  }
+  return "?";
 }
 
 std::size_t NeighbourList::bytes() const {
+  std::size_t coefs = 0;
+  for (const auto& c : ch) coefs += c.size();
   return sizeof(std::ptrdiff_t) * (point.size() + neighbour.size()) + sizeof(std::size_t) * begin.size() + sizeof(int) * offset.size() +
-         sizeof(double) * (xi_x.size() + xi_y.size() + length.size() + weight.size() + gd.size() + cb.size() + ecrit.size()) +
-         alive.size();
+         sizeof(double) * (xi_x.size() + xi_y.size() + length.size() + weight.size() + coefs) + alive.size();
 }
 
 double PointWeights::h_bound(std::ptrdiff_t c) const {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "pdsim/core/errors.hpp"
@@ -11,18 +10,6 @@
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {
-
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A bond exists when its neighbour does and the visibility rule keeps it
-// (docs/theory.md §4): a hidden bond is treated as a missing neighbour.
-bool bond_exists(const Model& m, std::ptrdiff_t k, int o) {
-  return m.grid.exists(k + m.bonds.stencil.lin[o]) && m.hidden_bonds.visible(k, o);
-}
-
-}  // namespace
 
 std::unique_ptr<Model> Model::build(const Scene& scene, const Registry& registry, ModelNeeds needs) {
   return ModelBuilder(scene, registry, needs).build();
@@ -331,8 +318,8 @@ void ModelBuilder::compute_corrections() {
                            nullptr,
                            {}};
   const Material& material = *m_->material;
-  in.bond_constant = [&material](double phi, int gk, int gj, const double* G) {
-    return material.bond_constant(phi, gk, gj, G);
+  in.bond_constant = [&material](double phi, double r, int gk, int gj, std::span<const double> G) {
+    return material.bond_constant(phi, r, gk, gj, G);
   };
   std::vector<unsigned char> cut;
   if (!cracked_.empty()) {
@@ -362,253 +349,6 @@ void ModelBuilder::report_fallbacks() {
                          "practice the points near convex corners); the worst, with a relative moment residual of " +
                          format_sig(factors_.worst_residual, 3) + ", is at (" + format_sig(at.x) + ", " +
                          format_sig(at.y) + ") (theory.md §5.2)");
-}
-
-ModelBuilder::BondCoefs ModelBuilder::bond_coefs(std::ptrdiff_t k, int o) const {
-  const Stencil& st = m_->bonds.stencil;
-  const std::ptrdiff_t j = k + st.lin[o];
-  const int oc = st.canonical[o];  // both ends of a bond use the same direction: bitwise symmetric
-  const int gk = m_->grain_of(k), gj = m_->grain_of(j);
-  const int glo = std::min(gk, gj), ghi = std::max(gk, gj);
-  const double nx = st.nx[oc], ny = st.ny[oc];
-  double G[8];
-  const std::size_t nterms = terms_.size();
-  for (std::size_t t = 0; t < nterms && t < 8; ++t) {
-    G[t] = factors_.terms[0].empty()
-               ? 1.0
-               : bond_correction(factors_.terms[0][t][k], factors_.terms[1][t][k], factors_.terms[0][t][j],
-                                 factors_.terms[1][t][j], nx, ny);
-  }
-  const PointWeights& wts = m_->bonds.weights;
-  if (!wts.empty()) {
-    // theory.md §5.2: the bond energy carries (g_k + g_j) / 2 on every term;
-    // the dilatation weight is the point's own h_k (theta_k sums k's bonds).
-    const double gbar = 0.5 * (wts.g_at(k, st, oc) + wts.g_at(j, st, oc));
-    for (std::size_t t = 0; t < nterms && t < 8; ++t) G[t] = gbar;
-  }
-  BondCoefs c;
-  if (m_->material->uses_dilatation() && !wts.empty()) {
-    c.gd = wts.h_at(k, st, oc) * st.weight[o] * st.inv_length[o];
-  } else if (m_->material->uses_dilatation()) {
-    const double Gd = factors_.dilatation[0].empty()
-                          ? 1.0
-                          : bond_correction(factors_.dilatation[0][k], factors_.dilatation[1][k],
-                                            factors_.dilatation[0][j], factors_.dilatation[1][j], nx, ny);
-    c.gd = Gd * st.weight[o] * st.inv_length[o];
-  }
-  c.cb = m_->material->bond_constant(st.phi[oc], glo, ghi, G) * st.weight[o] * st.inv_length[o];
-  if (!(c.cb > 0.0) || !std::isfinite(c.cb)) {
-    throw InputError(scene_.section("material").where("type").str() + ": material '" +
-                     scene_.section("material").string("type") + "' gives the bond constant " + format_sig(c.cb) +
-                     " at bond angle " + format_sig(st.phi[oc] * 180.0 / std::numbers::pi) +
-                     " deg; bond constants must be positive and finite");
-  }
-  if (m_->damage) {
-    BondFailureQuery q;
-    q.phi = st.phi[oc];
-    q.length = st.length[o];
-    q.grain_k = glo;
-    q.grain_j = ghi;
-    q.no_fail = !m_->no_fail.empty() && (m_->no_fail[k] || m_->no_fail[j]);
-    c.ecrit = m_->damage->critical_extension(q);
-    if (std::isnan(c.ecrit)) {
-      throw InputError("damage plugin '" + scene_.section("damage").string("type") +
-                       "' gave no critical stretch (NaN) for a bond; see the material's fracture parameters");
-    }
-  } else {
-    c.ecrit = kInf;
-  }
-  return c;
-}
-
-void ModelBuilder::build_bonds() {
-  Grid& g = m_->grid;
-  BondSystem& B = m_->bonds;
-  const Stencil& st = B.stencil;
-  const int n = st.size();
-  const bool dil = m_->material->uses_dilatation();
-  const bool dmg = static_cast<bool>(m_->damage);
-  B.has_bond_state = dmg || !cracked_.empty();
-
-  // Bulk: the whole family exists.  Deep: bulk, all neighbours bulk, one
-  // grain, uncut, one no-fail state for all bonds and, with the moment
-  // correction, the same weights as every neighbour: its coefficients
-  // depend on the offset only.
-  const std::size_t cells = g.cells();
-  std::vector<unsigned char> bulk(cells, 0), cut(cells, 0);
-  for (auto c : m_->points) {
-    bool all = true;
-    for (int o = 0; o < n && all; ++o) all = bond_exists(*m_, c, o);
-    bulk[c] = all;
-  }
-  for (const auto& [k, o] : m_->precracked) cut[k] = 1;
-  std::vector<int> table_of(cells, -1);
-  std::vector<std::pair<int, int>> table_class;     // (grain, no_fail)
-  std::vector<std::ptrdiff_t> table_representative;
-  for (auto c : m_->points) {
-    if (!bulk[c] || cut[c]) continue;
-    const int gc = m_->grain_of(c);
-    const bool nf = !m_->no_fail.empty() && m_->no_fail[c];
-    bool deep = true;
-    for (int o = 0; o < n && deep; ++o) {
-      const auto j = c + st.lin[o];
-      deep = bulk[j] && m_->grain_of(j) == gc && (nf || m_->no_fail.empty() || !m_->no_fail[j]) &&
-             (B.weights.empty() || B.weights.same(c, j));
-    }
-    if (!deep) continue;
-    int t = -1;
-    for (std::size_t q = 0; q < table_class.size(); ++q) {
-      if (table_class[q] == std::pair<int, int>{gc, nf}) t = static_cast<int>(q);
-    }
-    if (t < 0) {
-      t = static_cast<int>(table_class.size());
-      table_class.push_back({gc, nf});
-      table_representative.push_back(c);
-    }
-    table_of[c] = t;
-  }
-
-  // Deep tables from a representative point of each class.
-  const std::size_t tables = table_class.size();
-  B.coef.table_cb.assign(tables * n, 0.0);
-  if (dil) B.coef.table_gd.assign(tables * n, 0.0);
-  if (dmg) B.coef.table_ecrit.assign(tables * n, 0.0);
-  for (std::size_t t = 0; t < tables; ++t) {
-    for (int o = 0; o < n; ++o) {
-      const BondCoefs c = bond_coefs(table_representative[t], o);
-      B.coef.table_cb[t * n + o] = c.cb;
-      if (dil) B.coef.table_gd[t * n + o] = c.gd;
-      if (dmg) B.coef.table_ecrit[t * n + o] = c.ecrit;
-    }
-  }
-
-  // A short deep run between shallow points costs more in loop start-up
-  // than its table saves: such runs join the shallow points around them,
-  // so that rows cut into fewer, longer segments.
-  constexpr int kMinDeepRun = 48;
-  for (int j = 0; j < g.ny(); ++j) {
-    int i = 0;
-    while (i < g.nx()) {
-      const int t = table_of[g.index(i, j)];
-      int len = 1;
-      while (i + len < g.nx() && table_of[g.index(i + len, j)] == t && g.exists(g.index(i + len, j))) ++len;
-      if (t >= 0 && len < kMinDeepRun) {
-        for (int q = 0; q < len; ++q) table_of[g.index(i + q, j)] = -1;
-      }
-      i += len;
-    }
-  }
-
-  // Segments: runs of existing points of one class within a row.
-  if (!B.use_neighbour_list) {
-    for (int j = 0; j < g.ny(); ++j) {
-      int i = 0;
-      while (i < g.nx()) {
-        const auto c = g.index(i, j);
-        if (!g.exists(c)) {
-          ++i;
-          continue;
-        }
-        Segment s;
-        s.row = j;
-        s.i0 = i;
-        s.cell0 = c;
-        s.table = table_of[c];
-        s.deep = s.table >= 0;
-        // Shallow runs are cut where the family becomes complete (bulk) or
-        // stops being so: the bulk part of a row has every bond, so with all
-        // of them alive it takes the unmasked loop, while the points by a
-        // free surface (whose missing neighbours clear their alive bits)
-        // would otherwise make the whole row masked.
-        int len = 0;
-        while (i + len < g.nx() && len < kMaxSegmentLength) {
-          const auto cc = g.index(i + len, j);
-          if (!g.exists(cc) || table_of[cc] != s.table || bulk[cc] != bulk[c]) break;
-          ++len;
-        }
-        s.length = len;
-        s.words = (len + 63) / 64;
-        B.segments.push_back(s);
-        i += len;
-      }
-    }
-    // Shallow coefficients, [offset][point] per segment.
-    std::size_t coef_size = 0, bit_words = 0;
-    for (auto& s : B.segments) {
-      if (!s.deep) {
-        s.coef = coef_size;
-        coef_size += static_cast<std::size_t>(n) * s.length;
-      }
-      if (B.has_bond_state) {
-        s.bits = bit_words;
-        bit_words += static_cast<std::size_t>(n) * s.words;
-      }
-    }
-    B.coef.cb.assign(coef_size, 0.0);
-    if (dil) B.coef.gd.assign(coef_size, 0.0);
-    if (dmg) B.coef.ecrit.assign(coef_size, 0.0);
-    if (B.has_bond_state) B.alive.assign(bit_words, 0);
-    for (const auto& s : B.segments) {
-      for (int o = 0; o < n; ++o) {
-        for (int i = 0; i < s.length; ++i) {
-          const std::ptrdiff_t k = s.cell0 + i;
-          const bool exists = bond_exists(*m_, k, o);
-          const bool alive = exists && !is_cracked(k, o);
-          if (B.has_bond_state && alive) {
-            B.alive[s.bits + static_cast<std::size_t>(o) * s.words + i / 64] |= std::uint64_t{1} << (i % 64);
-          }
-          if (s.deep || !exists) continue;
-          const BondCoefs c = bond_coefs(k, o);
-          const std::size_t at = s.coef + static_cast<std::size_t>(o) * s.length + i;
-          B.coef.cb[at] = c.cb;
-          if (dil) B.coef.gd[at] = c.gd;
-          if (dmg) B.coef.ecrit[at] = c.ecrit;
-        }
-      }
-    }
-  }
-
-  // Initial family weight (eq. 28 denominator) and the bond count.
-  if (B.has_bond_state) B.family_weight.assign(cells, 0.0);
-  std::size_t bonds = 0;
-  for (auto k : m_->points) {
-    double wsum = 0.0;
-    for (int o = 0; o < n; ++o) {
-      if (!bond_exists(*m_, k, o)) continue;
-      wsum += st.weight[o];
-      bonds += !is_cracked(k, o);
-    }
-    if (B.has_bond_state) B.family_weight[k] = wsum;
-  }
-  B.bond_count = bonds;
-}
-
-void ModelBuilder::build_neighbour_list() {
-  BondSystem& B = m_->bonds;
-  NeighbourList& l = B.list;
-  const Stencil& st = B.stencil;
-  const bool dil = m_->material->uses_dilatation();
-  l.point = m_->points;
-  l.begin.push_back(0);
-  for (auto k : m_->points) {
-    for (int o = 0; o < st.size(); ++o) {
-      const auto j = k + st.lin[o];
-      if (!bond_exists(*m_, k, o)) continue;
-      const BondCoefs c = bond_coefs(k, o);
-      l.neighbour.push_back(j);
-      l.xi_x.push_back(st.xi_x[o]);
-      l.xi_y.push_back(st.xi_y[o]);
-      l.length.push_back(st.length[o]);
-      l.weight.push_back(st.weight[o]);
-      l.offset.push_back(o);
-      if (dil) l.gd.push_back(c.gd);
-      l.cb.push_back(c.cb);
-      l.ecrit.push_back(c.ecrit);
-      l.alive.push_back(is_cracked(k, o) ? 0 : 1);
-    }
-    l.begin.push_back(l.neighbour.size());
-  }
-  if (!dil) l.gd.assign(l.cb.size(), 0.0);
 }
 
 void ModelBuilder::allocate_fields() {

@@ -1,5 +1,6 @@
 #pragma once
 // Set-up of a Model from a scene (private to the framework library).
+#include <array>
 #include <memory>
 #include <unordered_set>
 
@@ -16,8 +17,13 @@ class ModelBuilder {
   std::unique_ptr<Model> build();
 
  private:
-  struct BondCoefs {
-    double gd = 0.0, cb = 0.0, ecrit = 0.0;
+  // One bond's value per channel (Channel order; 0 where not held).
+  using BondValues = std::array<double, kChannelCount>;
+  // The classes of the points for the stencil kernels (bond_builder.cpp).
+  struct PointClasses {
+    std::vector<unsigned char> bulk;           // per cell: the whole family exists
+    std::vector<int> table_of;                 // per cell: deep table, or -1 (shallow)
+    std::vector<std::ptrdiff_t> representative;  // per deep table: one of its points
   };
 
   void create_plugins();
@@ -29,12 +35,18 @@ class ModelBuilder {
   void compute_corrections();
   void report_fallbacks();
   void build_bonds();
+  PointClasses classify_points() const;
+  void merge_short_deep_runs(std::vector<int>& table_of) const;
+  void cut_segments(const PointClasses& pc);
+  void fill_deep_tables(const std::vector<std::ptrdiff_t>& representative);
+  void fill_segment_bonds();
+  void count_families();
   void build_neighbour_list();
   void allocate_fields();
   void make_blocks();
 
   std::vector<std::ptrdiff_t> side_cells(Side side, int layers, bool fictitious) const;
-  BondCoefs bond_coefs(std::ptrdiff_t k, int o) const;
+  BondValues bond_coefs(std::ptrdiff_t k, int o) const;
   bool is_cracked(std::ptrdiff_t k, int o) const {
     return !cracked_.empty() && cracked_.count(static_cast<std::uint64_t>(k) * stencil_size_ + o) > 0;
   }
@@ -50,6 +62,13 @@ class ModelBuilder {
   std::size_t stencil_size_ = 0;
   PointFactors factors_;
   std::vector<EnergyTerm> terms_;
+  mutable std::vector<double> term_factors_;  // bond_coefs' G per energy term, reused
 };
+
+// A bond exists when its neighbour does and the visibility rule keeps it
+// (docs/theory.md §4): a hidden bond is treated as a missing neighbour.
+inline bool bond_exists(const Model& m, std::ptrdiff_t k, int o) {
+  return m.grid.exists(k + m.bonds.stencil.lin[o]) && m.hidden_bonds.visible(k, o);
+}
 
 }  // namespace pdsim

@@ -11,40 +11,48 @@
 // zeta the exact stretch would bias every factor by O(zeta).  The reference
 // is the continuum integral over the disc (pi h delta^4 zeta^2 / 4 for the
 // isotropic part, (38 pi k1 + 5 pi k3) h delta^4 zeta^2 / 192 for the cubic
-// part), computed here by quadrature of the same integrand, or the complete
+// part), computed here by quadrature of the same integrand (over the radius
+// too when the term's weight depends on the bond length, as a conical
+// micromodulus does: the material's own bond energy), or the complete
 // bulk family for terms that live on lattice directions.  Interior points
 // therefore get factors slightly different from 1, which corrects the
 // lattice's quadrature error as well.
 //
 // none: every factor is 1.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "pdsim/interfaces/corrections.hpp"
+#include "pdsim/materials/radial_quadrature.hpp"
 
 namespace pdsim {
 namespace {
 
-// delta * h * integral_0^delta xi^2 dxi * integral_0^2pi g(phi - gamma) n_alpha^4 dphi.
-// The trapezoidal rule is exact for trigonometric polynomials of degree
-// below its point count, so 720 points give the integral to rounding.
+// delta * h * integral_0^delta integral_0^2pi g(phi - gamma, xi) xi^2 n_alpha^4 dphi dxi;
+// for a g independent of xi the radial integral is delta^3 / 3.  The
+// trapezoidal rule is exact for trigonometric polynomials of degree below
+// its point count, so 720 points give the angular integral to rounding.
 double continuum_reference(const EnergyTerm& term, double gamma, int alpha, double delta, double h) {
   constexpr int kPoints = 720;
-  double sum = 0.0;
-  for (int i = 0; i < kPoints; ++i) {
-    const double phi = 2.0 * std::numbers::pi * i / kPoints;
-    const double n = alpha == 0 ? std::cos(phi) : std::sin(phi);
-    sum += term.weight(phi - gamma) * n * n * n * n;
-  }
-  const double angular = sum * 2.0 * std::numbers::pi / kPoints;
-  return delta * h * std::pow(delta, 3) / 3.0 * angular;
+  const auto angular = [&](double r) {
+    double sum = 0.0;
+    for (int i = 0; i < kPoints; ++i) {
+      const double phi = 2.0 * std::numbers::pi * i / kPoints;
+      const double n = alpha == 0 ? std::cos(phi) : std::sin(phi);
+      sum += term.weight(phi - gamma, r) * n * n * n * n;
+    }
+    return sum * 2.0 * std::numbers::pi / kPoints;
+  };
+  if (!term.length_dependent) return delta * h * std::pow(delta, 3) / 3.0 * angular(delta);
+  return delta * h * radial_integral(delta, [&](double r) { return r * r * angular(r); });
 }
 
 double bulk_reference(const EnergyTerm& term, double gamma, int alpha, const Stencil& st, double delta) {
   double sum = 0.0;
   for (int o = 0; o < st.size(); ++o) {
     const double n = alpha == 0 ? st.nx[o] : st.ny[o];
-    sum += st.weight[o] * term.weight(st.phi[o] - gamma) * st.length[o] * n * n * n * n;
+    sum += st.weight[o] * term.weight(st.phi[o] - gamma, st.length[o]) * st.length[o] * n * n * n * n;
   }
   return delta * sum;
 }
@@ -75,7 +83,7 @@ class EnergyCorrection final : public SurfaceCorrection {
     for (std::size_t gr = 0; gr < ngrains; ++gr) {
       for (std::size_t t = 0; t < nterms; ++t) {
         for (int o = 0; o < st.size(); ++o) {
-          weight[(gr * nterms + t) * st.size() + o] = in.terms[t].weight(st.phi[o] - in.orientation[gr]);
+          weight[(gr * nterms + t) * st.size() + o] = in.terms[t].weight(st.phi[o] - in.orientation[gr], st.length[o]);
         }
       }
     }
@@ -87,19 +95,22 @@ class EnergyCorrection final : public SurfaceCorrection {
     }
     const auto points = g.points();
     const long npoints = static_cast<long>(points.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel
+    {
+    std::vector<double> W[2] = {std::vector<double>(nterms), std::vector<double>(nterms)};
+#pragma omp for schedule(static)
     for (long p = 0; p < npoints; ++p) {
       const std::ptrdiff_t k = points[p];
       const std::size_t gr = in.grain ? static_cast<std::size_t>((*in.grain)[k]) : 0;
       double theta[2] = {0, 0};
-      double W[2][8] = {};
+      for (auto& v : W) std::fill(v.begin(), v.end(), 0.0);
       for (int o = 0; o < st.size(); ++o) {
         if (!in.exists(k, o)) continue;
         const double nx2 = st.nx[o] * st.nx[o], ny2 = st.ny[o] * st.ny[o];
         const double w = st.weight[o];
         theta[0] += w * nx2;  // s Lambda = zeta n_x^2 per unit zeta
         theta[1] += w * ny2;
-        for (std::size_t t = 0; t < nterms && t < 8; ++t) {
+        for (std::size_t t = 0; t < nterms; ++t) {
           const double wl = w * weight[(gr * nterms + t) * st.size() + o] * st.length[o];
           W[0][t] += wl * nx2 * nx2;  // (|y| - |xi|)^2 / |xi| = zeta^2 |xi| n^4
           W[1][t] += wl * ny2 * ny2;
@@ -107,13 +118,14 @@ class EnergyCorrection final : public SurfaceCorrection {
       }
       for (int a = 0; a < 2; ++a) {
         if (in.dilatation && theta[a] > 0.0) f.dilatation[a][k] = 1.0 / (in.dilatation_constant * theta[a]);
-        for (std::size_t t = 0; t < nterms && t < 8; ++t) {
+        for (std::size_t t = 0; t < nterms; ++t) {
           const double disc = in.horizon * W[a][t];
           const double r = ref[(gr * nterms + t) * 2 + a];
           // A point with no bond of this term keeps factor 1 (nothing to scale).
           if (disc > 0.0 && r > 0.0) f.terms[a][t][k] = r / disc;
         }
       }
+    }
     }
     return f;
   }

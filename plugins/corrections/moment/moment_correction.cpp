@@ -21,6 +21,7 @@
 
 #include "moment_solve.hpp"
 #include "pdsim/interfaces/corrections.hpp"
+#include "pdsim/materials/radial_quadrature.hpp"
 
 namespace pdsim {
 namespace {
@@ -28,8 +29,6 @@ namespace {
 using moment::FamilyMoments;
 using moment::PointSolution;
 using moment::Target;
-
-constexpr int kMaxTerms = 8;
 
 // Fourth moments N(n) at angle phi.
 void fourth_moments(double nx, double ny, double* n4) {
@@ -41,31 +40,40 @@ void fourth_moments(double nx, double ny, double* n4) {
 }
 
 // T = sum over the energy terms of the moments of the model's own bulk
-// continuum: h delta^3/3 int beta_t(phi) N(n) dphi for a continuum term (the
-// trapezoidal rule is exact for these trigonometric polynomials), or the sum
-// over a complete bulk family for a term that lives on lattice directions
-// (bb_cubic's Type-2 bonds).
+// continuum: h int_0^delta int beta_t(phi, r) r^2 N(n) dphi dr for a
+// continuum term, h delta^3/3 int beta_t(phi) N(n) dphi when beta_t does not
+// depend on the bond length (the trapezoidal rule is exact for these
+// trigonometric polynomials), or the sum over a complete bulk family for a
+// term that lives on lattice directions (bb_cubic's Type-2 bonds).
 Target grain_target(const CorrectionInput& in, int grain) {
   constexpr int kPoints = 720;
   Target T{};
-  const std::size_t nterms = std::min<std::size_t>(in.terms.size(), kMaxTerms);
+  const std::size_t nterms = in.terms.size();
   const Stencil& st = in.stencil;
   for (std::size_t t = 0; t < nterms; ++t) {
-    double G[kMaxTerms] = {};
+    std::vector<double> G(nterms, 0.0);
     G[t] = 1.0;
     double n4[5];
-    if (in.terms[t].continuum_reference) {
+    if (in.terms[t].continuum_reference && in.terms[t].length_dependent) {
+      const double scale = in.thickness * 2.0 * std::numbers::pi / kPoints;
+      for (int i = 0; i < kPoints; ++i) {
+        const double phi = 2.0 * std::numbers::pi * i / kPoints;
+        fourth_moments(std::cos(phi), std::sin(phi), n4);
+        const double beta = radial_integral(in.horizon, [&](double r) { return r * r * in.bond_constant(phi, r, grain, grain, G); });
+        for (int m = 0; m < 5; ++m) T[m] += scale * beta * n4[m];
+      }
+    } else if (in.terms[t].continuum_reference) {
       const double scale = in.thickness * std::pow(in.horizon, 3) / 3.0 * 2.0 * std::numbers::pi / kPoints;
       for (int i = 0; i < kPoints; ++i) {
         const double phi = 2.0 * std::numbers::pi * i / kPoints;
         fourth_moments(std::cos(phi), std::sin(phi), n4);
-        const double beta = in.bond_constant(phi, grain, grain, G);
+        const double beta = in.bond_constant(phi, in.horizon, grain, grain, G);
         for (int m = 0; m < 5; ++m) T[m] += scale * beta * n4[m];
       }
     } else {
       for (int o = 0; o < st.size(); ++o) {
         fourth_moments(st.nx[o], st.ny[o], n4);
-        const double beta = in.bond_constant(st.phi[st.canonical[o]], grain, grain, G);
+        const double beta = in.bond_constant(st.phi[st.canonical[o]], st.length[o], grain, grain, G);
         for (int m = 0; m < 5; ++m) T[m] += beta * st.weight[o] * st.length[o] * n4[m];
       }
     }
@@ -77,10 +85,9 @@ Target grain_target(const CorrectionInput& in, int grain) {
 // every term factor 1: the same constant the bond coefficients start from.
 std::vector<double> pair_constants(const CorrectionInput& in, int glo, int ghi) {
   const Stencil& st = in.stencil;
-  double G[kMaxTerms];
-  std::fill(G, G + kMaxTerms, 1.0);
+  const std::vector<double> G(in.terms.size(), 1.0);
   std::vector<double> beta(st.size());
-  for (int o = 0; o < st.size(); ++o) beta[o] = in.bond_constant(st.phi[st.canonical[o]], glo, ghi, G);
+  for (int o = 0; o < st.size(); ++o) beta[o] = in.bond_constant(st.phi[st.canonical[o]], st.length[o], glo, ghi, G);
   return beta;
 }
 

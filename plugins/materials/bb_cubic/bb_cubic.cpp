@@ -115,13 +115,13 @@ class BbCubic final : public BondBasedMaterial {
   double density() const override { return rho_; }
   std::vector<EnergyTerm> energy_terms() const override {
     const double tol = tol_;
-    return {{"type1", [](double) { return 1.0; }, true},
-            {"type2", [tol](double psi) { return is_type2(psi, tol) ? 1.0 : 0.0; }, false}};
+    return {{"type1", [](double, double) { return 1.0; }, true},
+            {"type2", [tol](double psi, double) { return is_type2(psi, tol) ? 1.0 : 0.0; }, false}};
   }
   // The crystal's true stiffness: the reference the comparison is about.
   Stiffness stiffness(int grain) const override { return crystal_.stiffness(grain); }
 
-  double bond_constant(double phi, int gk, int gj, const double* G) const override {
+  double bond_constant(double phi, double, int gk, int gj, std::span<const double> G) const override {
     const double ck = directional_c(phi, gk, G);
     return gk == gj ? ck : harmonic_mean(ck, directional_c(phi, gj, G));
   }
@@ -155,7 +155,7 @@ class BbCubic final : public BondBasedMaterial {
   }
 
  private:
-  double directional_c(double phi, int g, const double* G) const {
+  double directional_c(double phi, int g, std::span<const double> G) const {
     return G[0] * c1_ + (is_type2(phi - crystal_.gamma[g], tol_) ? G[1] * c2_[g] : 0.0);
   }
 

@@ -39,12 +39,12 @@ class OsbCubic final : public StateBasedMaterial {
   int grain_count() const override { return static_cast<int>(crystal_.gamma.size()); }
   double density() const override { return rho_; }
   std::vector<EnergyTerm> energy_terms() const override {
-    std::vector<EnergyTerm> t{{"isotropic", [](double) { return 1.0; }, true},
-                              {"cubic", [](double psi) { return cubic_factor(psi); }, true}};
+    std::vector<EnergyTerm> t{{"isotropic", [](double, double) { return 1.0; }, true},
+                              {"cubic", [](double psi, double) { return cubic_factor(psi); }, true}};
     if (shape_.K > 1) {
       // In units of mean b; no second or fourth moment (theory.md §3.2).
       const CubicBondShape s = shape_;
-      t.push_back({"harmonics", [s](double psi) { return s.harmonics(psi) / s.mean(); }, true});
+      t.push_back({"harmonics", [s](double psi, double) { return s.harmonics(psi) / s.mean(); }, true});
     }
     return t;
   }
@@ -53,7 +53,7 @@ class OsbCubic final : public StateBasedMaterial {
   // b' = Gb1 b1 + Gb2 b2 sin^2 psi cos^2 psi (eq. 25 without the stray unit
   // vector, E4), + Gh sum_k c_k cos(4 k psi) with harmonics; across a grain
   // boundary the harmonic mean of both grains'.
-  double bond_constant(double phi, int gk, int gj, const double* G) const override {
+  double bond_constant(double phi, double, int gk, int gj, std::span<const double> G) const override {
     const double bk = corrected_b(phi - crystal_.gamma[gk], G);
     if (gk == gj) return bk;
     return harmonic_mean(bk, corrected_b(phi - crystal_.gamma[gj], G));
@@ -94,7 +94,7 @@ class OsbCubic final : public StateBasedMaterial {
   }
 
  private:
-  double corrected_b(double psi, const double* G) const {
+  double corrected_b(double psi, std::span<const double> G) const {
     const double b = G[0] * k_.b1 + G[1] * k_.b2 * cubic_factor(psi);
     return shape_.K > 1 ? b + G[2] * shape_.harmonics(psi) : b;
   }

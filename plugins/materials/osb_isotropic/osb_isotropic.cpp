@@ -35,10 +35,10 @@ class OsbIsotropic final : public StateBasedMaterial {
   int grain_count() const override { return grains_; }
   double density() const override { return rho_; }
   std::vector<EnergyTerm> energy_terms() const override {
-    return {{"bond", [](double) { return 1.0; }, true}};
+    return {{"bond", [](double, double) { return 1.0; }, true}};
   }
   Stiffness stiffness(int) const override { return rotate_cubic(isotropic_stiffness(E_, nu_, scene_.plane), 0.0); }
-  double bond_constant(double, int, int, const double* G) const override { return b_ * G[0]; }
+  double bond_constant(double, double, int, int, std::span<const double> G) const override { return b_ * G[0]; }
   double critical_stretch(double, int, int) const override {
     const double gc = fracture_.gc(E_, nu_, scene_.plane);
     const double h = scene_.thickness, delta = scene_.horizon;

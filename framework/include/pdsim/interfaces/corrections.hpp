@@ -2,6 +2,7 @@
 // Volume and surface correction plugins (theory.md §4 and §5).
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,9 @@ struct CorrectionInput {
   double horizon = 0.0;
   double thickness = 0.0;
   // The material's bond constant (Material::bond_constant) with per-term
-  // factors G: beta of a bond at global angle phi between grains gk and gj.
-  std::function<double(double phi, int gk, int gj, const double* G)> bond_constant;
+  // factors G: beta of a bond at global angle phi and length r between
+  // grains gk and gj.
+  std::function<double(double phi, double r, int gk, int gj, std::span<const double> G)> bond_constant;
   // Cells with a bond cut by a pre-crack (null: none), and the test of one
   // bond of such a cell; cut bonds are not in the initial family.
   const std::vector<unsigned char>* cut = nullptr;

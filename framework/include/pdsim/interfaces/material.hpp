@@ -6,6 +6,7 @@
 // inside the force pass, precompute (dilatation) for every block, then force
 // for every block; one virtual call per block, never per bond.
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,19 @@ namespace pdsim {
 // A part of the bond energy with its own surface-correction factor (theory.md §5).
 struct EnergyTerm {
   std::string name;
-  // Directional weight as a function of the bond angle in the crystal frame
-  // psi = phi - gamma: 1 for an isotropic part, sin^2 cos^2 for the cubic
-  // part of osb_cubic, an indicator for Type-2 bonds.
-  std::function<double(double psi)> weight;
+  // Weight of the term in a bond at angle psi = phi - gamma in the crystal
+  // frame with length |xi| = r (m), relative to the term's constant: 1 for an
+  // isotropic part, sin^2 cos^2 for the cubic part of osb_cubic, an indicator
+  // for Type-2 bonds, 1 - r / delta for a conical micromodulus.  The energy
+  // correction integrates it against the continuum (theory.md §5.1), so it
+  // must follow the bond constant's own dependence on psi and r.
+  std::function<double(double psi, double r)> weight;
   // The reference energy is the continuum integral (true) or the sum over a
   // complete bulk family (false, for terms that live on lattice directions).
   bool continuum_reference = true;
+  // Whether weight depends on r: then the continuum reference integrates it
+  // over the horizon; else the radial integral is delta^3 / 3 in closed form.
+  bool length_dependent = false;
 };
 
 // In-plane continuum stiffness in the global frame, Voigt (xx, yy, xy) with
@@ -59,17 +66,26 @@ class Material : public PluginObject {
   // constants depend on the discrete family (bb_cubic's Type-2 sum).
   virtual void prepare(const Stencil& stencil) { (void)stencil; }
 
-  virtual double density() const = 0;
-  virtual bool uses_dilatation() const = 0;
+  virtual double density() const = 0;  // kg/m^3
+  // The per-bond coefficient channels the kernels read (bond_system.hpp):
+  // stiffness for every model, dilatation for state-based ones.  The model
+  // builder fills these, and critical_extension when a damage model is on.
+  virtual ChannelSet channels() const = 0;
+  bool uses_dilatation() const { return channels().has(Channel::Dilatation); }
   // d * delta: the dilatation of a bond sum (theory.md §3.1); 0 for bond-based.
   virtual double dilatation_constant() const { return 0.0; }
   virtual std::vector<EnergyTerm> energy_terms() const = 0;
   virtual Stiffness stiffness(int grain) const = 0;
 
-  // Bond constant b' (or c') of a bond at global angle phi between points of
-  // grains gk and gj, given the bond's surface-correction factor per energy
-  // term (G[t], 1 when uncorrected).  Set-up only, never in the hot loop.
-  virtual double bond_constant(double phi, int grain_k, int grain_j, const double* G) const = 0;
+  // Bond constant b' (or c') of a bond at global angle phi (rad) and
+  // reference length |xi| = length (m) between points of grains gk and gj,
+  // given the bond's surface-correction factor per energy term (G[t], one
+  // per energy_terms() entry, 1 when uncorrected).  Units: c' in N/m^6
+  // (f = w c' s e, theory.md §3.3), b' in N/m^7 (theory.md §3.1).
+  // Set-up only, never in the hot loop: the kernels read it, times w / |xi|,
+  // from the stiffness channel.
+  virtual double bond_constant(double phi, double length, int grain_k, int grain_j,
+                               std::span<const double> G) const = 0;
   // Critical stretch s0 of a bond (theory.md §6), before any grain-boundary factor.
   virtual double critical_stretch(double phi, int grain_k, int grain_j) const = 0;
 

@@ -1,10 +1,10 @@
 #pragma once
-// The two bond traversals every kernel shares.  Both visit the bonds of a
+// The loops under the two bond traversals (bond_traversal.hpp).  Both visit the bonds of a
 // point in stencil order, so the sums, and therefore the results, are the
 // same for any thread count (each point sums its own bonds; no atomics).
 //
 // Stencil path: offsets outside, points inside, structure-of-arrays fields:
-// the inner loop, written by each kernel in `body`, is a unit-stride stencil
+// the inner loop, written once in bond_traversal.hpp, is a unit-stride stencil
 // the compiler vectorises.  body(o, lin, coefs, on, over, first, last)
 // handles points [first, last) of the segment for offset o (the whole
 // segment, in one call).  Its tag says whether some bonds are dead: then
@@ -127,20 +127,6 @@ inline bool bond_on(Tag, const unsigned char* on, double cb, int i) {
     return true;
   } else {
     return cb != 0.0;
-  }
-}
-
-// The rare second loop of a fused damage test: 0/1 flags in over[first,
-// last) for the bonds that are on and stretched beyond their critical
-// extension.  The same arithmetic as the force loop (-ffp-contract=off), so
-// it finds exactly the bonds that loop left out.
-template <bool Deep, bool Bits, class Tag>
-inline void flag_broken(Tag tag, const unsigned char* on, const OffsetCoefs<Deep>& c, double xx, double xy, double len,
-                        const double* uxk, const double* uyk, const double* uxj, const double* uyj, unsigned char* over,
-                        int first, int last) {
-  for (int i = first; i < last; ++i) {
-    const BondKinematics b = bond_kinematics(xx, xy, len, uxj[i] - uxk[i], uyj[i] - uyk[i]);
-    over[i] = bond_on<Deep, Bits>(tag, on, c.cb[i], i) && b.ext > c.ecrit[i];
   }
 }
 

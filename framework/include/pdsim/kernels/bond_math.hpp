@@ -26,10 +26,4 @@ inline BondKinematics bond_kinematics(double xx, double xy, double len, double e
   return {(2.0 * dot + ex * ex + ey * ey) * q * yl, yx, yy, q * sum, dot};
 }
 
-// Lambda: cosine between xi and y (paper eq. 7 with the lost dot product,
-// theory.md §13, erratum E6) = (|xi|^2 + xi.eta) / (|xi| |y|).
-inline double bond_lambda(const BondKinematics& b, double len, double inv_len) {
-  return (len * len + b.dot) * b.inv_y * inv_len;
-}
-
 }  // namespace pdsim::kernels

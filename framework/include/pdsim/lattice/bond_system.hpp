@@ -10,15 +10,19 @@
 // carry per-bond coefficient arrays laid out [offset][point of the run], so
 // the kernels read them with unit stride.
 //
-// Coefficients of a bond (k, j) (theory.md §3, §5, §6), premultiplied by 1/|xi| so
-// that the kernels multiply them by the extension |y| - |xi| directly:
-//   gd    = Gd_kj w_kj / |xi|              (dilatation weight, OSB only)
-//   cb    = b'_kj w_kj / |xi|  (or c'_kj)  (bond stiffness with surface correction)
-//   ecrit = s0_kj |xi|                     (critical extension; +inf: never breaks)
-// A bond that does not exist (neighbour void, crossed by a pre-crack) has
-// cb = gd = 0 and, with bond state, a cleared alive bit.
+// Coefficients of a bond (k, j) live in named channels (theory.md §3, §5,
+// §6), premultiplied by 1/|xi| so that the kernels multiply them by the
+// extension |y| - |xi| directly:
+//   stiffness           c = b'_kj w_kj / |xi|  (or c'_kj)  (bond stiffness with surface correction)
+//   dilatation          g = Gd_kj w_kj / |xi|              (dilatation weight, OSB only)
+//   critical_extension  s0_kj |xi|                         (+inf: never breaks; with damage only)
+// A material declares the channels its kernels read (Material::channels);
+// the model builder fills those and no others.  A bond that does not exist
+// (neighbour void, crossed by a pre-crack) has every channel 0 and, with bond
+// state, a cleared alive bit.
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "pdsim/lattice/stencil.hpp"
@@ -64,11 +68,27 @@ struct PointWeights {
   std::size_t bytes() const;
 };
 
+enum class Channel : int { Stiffness = 0, Dilatation = 1, CriticalExtension = 2 };
+inline constexpr int kChannelCount = 3;
+// The channel's name in messages and docs ("stiffness", ...).
+const char* channel_name(Channel c);
+
+// A set of channels, as a bit mask.
+struct ChannelSet {
+  unsigned bits = 0;
+  ChannelSet() = default;
+  ChannelSet(std::initializer_list<Channel> list) {
+    for (Channel c : list) add(c);
+  }
+  void add(Channel c) { bits |= 1u << static_cast<int>(c); }
+  bool has(Channel c) const { return (bits >> static_cast<int>(c)) & 1u; }
+};
+
 struct BondCoefficients {
-  // Deep tables, [table * stencil size + offset].
-  std::vector<double> table_gd, table_cb, table_ecrit;
-  // Shallow runs, [segment.coef + offset * segment.length + i].
-  std::vector<double> gd, cb, ecrit;
+  // Deep tables, [table * stencil size + offset], per channel.
+  std::vector<double> table[kChannelCount];
+  // Shallow runs, [segment.coef + offset * segment.length + i], per channel.
+  std::vector<double> shallow[kChannelCount];
   std::size_t bytes() const;
 };
 
@@ -80,7 +100,7 @@ struct NeighbourList {
   std::vector<std::ptrdiff_t> neighbour;
   std::vector<double> xi_x, xi_y, length;
   std::vector<double> weight;         // w = nu V of the bond (damage index)
-  std::vector<double> gd, cb, ecrit;
+  std::vector<double> ch[kChannelCount];  // per listed bond, per channel (empty: not held)
   std::vector<int> offset;            // stencil offset of each listed bond
   std::vector<std::uint8_t> alive;     // per listed bond (bytes: points of one thread never share one)
   std::size_t bytes() const;
@@ -89,6 +109,7 @@ struct NeighbourList {
 struct BondSystem {
   Stencil stencil;
   std::vector<Segment> segments;
+  ChannelSet channels;                 // the channels held (coef and list)
   BondCoefficients coef;
   bool has_bond_state = false;         // alive bits exist (damage or pre-cracks)
   std::vector<std::uint64_t> alive;    // per segment, [segment.bits + offset * words + word]

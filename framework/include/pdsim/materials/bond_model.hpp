@@ -12,7 +12,7 @@ namespace pdsim {
 // with c' the corrected bond constant (cb = c' w is stored per bond).
 class BondBasedMaterial : public Material {
  public:
-  bool uses_dilatation() const override { return false; }
+  ChannelSet channels() const override;
   void precompute(const KernelArgs&, Block) const override {}
   void force(const KernelArgs& args, Block block) const override;
   void linear_precompute(const KernelArgs&, Block) const override {}
@@ -28,7 +28,7 @@ class BondBasedMaterial : public Material {
 //   W_k     = a theta_k^2 + delta sum_j b' w (|y| - |xi|)^2 / |xi|
 class StateBasedMaterial : public Material {
  public:
-  bool uses_dilatation() const override { return true; }
+  ChannelSet channels() const override;
   double dilatation_constant() const override { return d_ * delta_; }
   void precompute(const KernelArgs& args, Block block) const override;
   void force(const KernelArgs& args, Block block) const override;

@@ -115,7 +115,7 @@ double own_continuum_energy(const Model& m, const Strain& e, int grain) {
         const double phi = 2.0 * std::numbers::pi * i / kPoints;
         const double nx = std::cos(phi), ny = std::sin(phi);
         const double s = e.e11 * nx * nx + e.e22 * ny * ny + e.g12 * nx * ny;
-        sum += mat.bond_constant(phi, grain, grain, G) * s * s;
+        sum += mat.bond_constant(phi, delta, grain, grain, G) * s * s;
       }
       w += scale * h * std::pow(delta, 3) / 3.0 * sum * 2.0 * std::numbers::pi / kPoints;
     } else {
@@ -123,7 +123,7 @@ double own_continuum_energy(const Model& m, const Strain& e, int grain) {
       for (int o = 0; o < st.size(); ++o) {
         const double nx = st.nx[o], ny = st.ny[o];
         const double s = e.e11 * nx * nx + e.e22 * ny * ny + e.g12 * nx * ny;
-        w += scale * mat.bond_constant(st.phi[st.canonical[o]], grain, grain, G) * st.weight[o] * st.length[o] * s * s;
+        w += scale * mat.bond_constant(st.phi[st.canonical[o]], st.length[o], grain, grain, G) * st.weight[o] * st.length[o] * s * s;
       }
     }
   }

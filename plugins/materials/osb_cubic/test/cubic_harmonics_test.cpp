@@ -64,7 +64,7 @@ double state_a(const Material& m) { return dynamic_cast<const StateBasedMaterial
 // Bond constant with every energy term uncorrected.
 double uncorrected_b(const Material& m, double phi) {
   const double ones[8] = {1, 1, 1, 1, 1, 1, 1, 1};
-  return m.bond_constant(phi, 0, 0, ones);
+  return m.bond_constant(phi, 0.0 /* osb_cubic: no length dependence */, 0, 0, ones);
 }
 
 std::string refusal(const std::string& toml) {
@@ -246,7 +246,7 @@ TEST(CubicHarmonics, HarmonicsTermHasNoEnergyForAnyStrain) {
         const double phi = 2 * std::numbers::pi * i / 1440;
         const double s = e.e11 * std::pow(std::cos(phi), 2) + e.e22 * std::pow(std::sin(phi), 2) +
                          e.g12 * std::cos(phi) * std::sin(phi);
-        part += m->material->bond_constant(phi, 0, 0, only) * s * s;
+        part += m->material->bond_constant(phi, 0.0, 0, 0, only) * s * s;
         whole += uncorrected_b(*m->material, phi) * s * s;
       }
       EXPECT_LT(std::abs(part / whole), 1e-13) << c.name;

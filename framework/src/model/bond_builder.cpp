@@ -1,0 +1,297 @@
+// The bond system of a model (bond_system.hpp): point classes, segments,
+// coefficient channels, alive bits and the neighbour list, each built by a
+// function of its own.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "model_builder.hpp"
+#include "pdsim/core/errors.hpp"
+#include "pdsim/util/format.hpp"
+
+namespace pdsim {
+
+namespace {
+
+// A short deep run between shallow points costs more in loop start-up than
+// its table saves.
+constexpr int kMinDeepRun = 48;
+
+}  // namespace
+
+ModelBuilder::BondValues ModelBuilder::bond_coefs(std::ptrdiff_t k, int o) const {
+  const Stencil& st = m_->bonds.stencil;
+  const ChannelSet held = m_->bonds.channels;
+  const std::ptrdiff_t j = k + st.lin[o];
+  const int oc = st.canonical[o];  // both ends of a bond use the same direction: bitwise symmetric
+  const int gk = m_->grain_of(k), gj = m_->grain_of(j);
+  const int glo = std::min(gk, gj), ghi = std::max(gk, gj);
+  const double nx = st.nx[oc], ny = st.ny[oc];
+  std::vector<double>& G = term_factors_;
+  G.resize(terms_.size());
+  const PointWeights& wts = m_->bonds.weights;
+  if (!wts.empty()) {
+    // theory.md §5.2: the bond energy carries (g_k + g_j) / 2 on every term;
+    // the dilatation weight is the point's own h_k (theta_k sums k's bonds).
+    std::fill(G.begin(), G.end(), 0.5 * (wts.g_at(k, st, oc) + wts.g_at(j, st, oc)));
+  } else {
+    for (std::size_t t = 0; t < G.size(); ++t) {
+      G[t] = factors_.terms[0].empty()
+                 ? 1.0
+                 : bond_correction(factors_.terms[0][t][k], factors_.terms[1][t][k], factors_.terms[0][t][j],
+                                   factors_.terms[1][t][j], nx, ny);
+    }
+  }
+  BondValues c{};
+  if (held.has(Channel::Dilatation)) {
+    const double Gd = !wts.empty() ? wts.h_at(k, st, oc)
+                      : factors_.dilatation[0].empty()
+                          ? 1.0
+                          : bond_correction(factors_.dilatation[0][k], factors_.dilatation[1][k],
+                                            factors_.dilatation[0][j], factors_.dilatation[1][j], nx, ny);
+    c[static_cast<int>(Channel::Dilatation)] = Gd * st.weight[o] * st.inv_length[o];
+  }
+  double& cb = c[static_cast<int>(Channel::Stiffness)];
+  cb = m_->material->bond_constant(st.phi[oc], st.length[o], glo, ghi, G) * st.weight[o] * st.inv_length[o];
+  // 0 is allowed: a micromodulus may vanish at the horizon (pmb_conical).
+  if (!(cb >= 0.0) || !std::isfinite(cb)) {
+    throw InputError(scene_.section("material").where("type").str() + ": material '" +
+                     scene_.section("material").string("type") + "' gives the bond constant " + format_sig(cb) +
+                     " at bond angle " + format_sig(st.phi[oc] * 180.0 / std::numbers::pi) +
+                     " deg; bond constants must be finite and not negative");
+  }
+  if (held.has(Channel::CriticalExtension)) {
+    BondFailureQuery q;
+    q.phi = st.phi[oc];
+    q.length = st.length[o];
+    q.grain_k = glo;
+    q.grain_j = ghi;
+    q.no_fail = !m_->no_fail.empty() && (m_->no_fail[k] || m_->no_fail[j]);
+    double& ecrit = c[static_cast<int>(Channel::CriticalExtension)];
+    ecrit = m_->damage->critical_extension(q);
+    if (std::isnan(ecrit)) {
+      throw InputError("damage plugin '" + scene_.section("damage").string("type") +
+                       "' gave no critical stretch (NaN) for a bond; see the material's fracture parameters");
+    }
+  }
+  return c;
+}
+
+// Bulk: the whole family exists.  Deep: bulk, all neighbours bulk, one grain,
+// uncut, one no-fail state for all bonds and, with the moment correction,
+// the same weights as every neighbour: its coefficients depend on the
+// offset only, and come from the table of its (grain, no-fail) class.
+ModelBuilder::PointClasses ModelBuilder::classify_points() const {
+  const BondSystem& B = m_->bonds;
+  const Stencil& st = B.stencil;
+  const int n = st.size();
+  const std::size_t cells = m_->grid.cells();
+  PointClasses pc;
+  pc.bulk.assign(cells, 0);
+  pc.table_of.assign(cells, -1);
+  std::vector<unsigned char> cut(cells, 0);
+  for (auto c : m_->points) {
+    bool all = true;
+    for (int o = 0; o < n && all; ++o) all = bond_exists(*m_, c, o);
+    pc.bulk[c] = all;
+  }
+  for (const auto& [k, o] : m_->precracked) cut[k] = 1;
+  std::vector<std::pair<int, int>> table_class;  // (grain, no_fail)
+  for (auto c : m_->points) {
+    if (!pc.bulk[c] || cut[c]) continue;
+    const int gc = m_->grain_of(c);
+    const bool nf = !m_->no_fail.empty() && m_->no_fail[c];
+    bool deep = true;
+    for (int o = 0; o < n && deep; ++o) {
+      const auto j = c + st.lin[o];
+      deep = pc.bulk[j] && m_->grain_of(j) == gc && (nf || m_->no_fail.empty() || !m_->no_fail[j]) &&
+             (B.weights.empty() || B.weights.same(c, j));
+    }
+    if (!deep) continue;
+    int t = -1;
+    for (std::size_t q = 0; q < table_class.size(); ++q) {
+      if (table_class[q] == std::pair<int, int>{gc, nf}) t = static_cast<int>(q);
+    }
+    if (t < 0) {
+      t = static_cast<int>(table_class.size());
+      table_class.push_back({gc, nf});
+      pc.representative.push_back(c);
+    }
+    pc.table_of[c] = t;
+  }
+  return pc;
+}
+
+// Deep runs shorter than kMinDeepRun join the shallow points around them, so
+// that rows cut into fewer, longer segments.
+void ModelBuilder::merge_short_deep_runs(std::vector<int>& table_of) const {
+  const Grid& g = m_->grid;
+  for (int j = 0; j < g.ny(); ++j) {
+    int i = 0;
+    while (i < g.nx()) {
+      const int t = table_of[g.index(i, j)];
+      int len = 1;
+      while (i + len < g.nx() && table_of[g.index(i + len, j)] == t && g.exists(g.index(i + len, j))) ++len;
+      if (t >= 0 && len < kMinDeepRun) {
+        for (int q = 0; q < len; ++q) table_of[g.index(i + q, j)] = -1;
+      }
+      i += len;
+    }
+  }
+}
+
+// Segments: runs of existing points of one class within a row.  Shallow runs
+// are also cut where the family becomes complete (bulk) or stops being so:
+// the bulk part of a row has every bond, so with all of them alive it takes
+// the unmasked loop, while the points by a free surface (whose missing
+// neighbours clear their alive bits) would otherwise make the whole row
+// masked.  Then the offsets of each segment's coefficients and alive bits.
+void ModelBuilder::cut_segments(const PointClasses& pc) {
+  const Grid& g = m_->grid;
+  BondSystem& B = m_->bonds;
+  for (int j = 0; j < g.ny(); ++j) {
+    int i = 0;
+    while (i < g.nx()) {
+      const auto c = g.index(i, j);
+      if (!g.exists(c)) {
+        ++i;
+        continue;
+      }
+      Segment s;
+      s.row = j;
+      s.i0 = i;
+      s.cell0 = c;
+      s.table = pc.table_of[c];
+      s.deep = s.table >= 0;
+      int len = 0;
+      while (i + len < g.nx() && len < kMaxSegmentLength) {
+        const auto cc = g.index(i + len, j);
+        if (!g.exists(cc) || pc.table_of[cc] != s.table || pc.bulk[cc] != pc.bulk[c]) break;
+        ++len;
+      }
+      s.length = len;
+      s.words = (len + 63) / 64;
+      B.segments.push_back(s);
+      i += len;
+    }
+  }
+  const std::size_t n = B.stencil.size();
+  std::size_t coef_size = 0, bit_words = 0;
+  for (auto& s : B.segments) {
+    if (!s.deep) {
+      s.coef = coef_size;
+      coef_size += n * s.length;
+    }
+    if (B.has_bond_state) {
+      s.bits = bit_words;
+      bit_words += n * s.words;
+    }
+  }
+  for (int q = 0; q < kChannelCount; ++q) {
+    if (B.channels.has(static_cast<Channel>(q))) B.coef.shallow[q].assign(coef_size, 0.0);
+  }
+  if (B.has_bond_state) B.alive.assign(bit_words, 0);
+}
+
+// Deep tables from a representative point of each class.
+void ModelBuilder::fill_deep_tables(const std::vector<std::ptrdiff_t>& representative) {
+  BondSystem& B = m_->bonds;
+  const int n = B.stencil.size();
+  for (int q = 0; q < kChannelCount; ++q) {
+    if (B.channels.has(static_cast<Channel>(q))) B.coef.table[q].assign(representative.size() * n, 0.0);
+  }
+  for (std::size_t t = 0; t < representative.size(); ++t) {
+    for (int o = 0; o < n; ++o) {
+      const BondValues c = bond_coefs(representative[t], o);
+      for (int q = 0; q < kChannelCount; ++q) {
+        if (!B.coef.table[q].empty()) B.coef.table[q][t * n + o] = c[q];
+      }
+    }
+  }
+}
+
+// The alive bit of every bond of every segment, and the channels of the
+// existing bonds of shallow segments.
+void ModelBuilder::fill_segment_bonds() {
+  BondSystem& B = m_->bonds;
+  const int n = B.stencil.size();
+  for (const auto& s : B.segments) {
+    for (int o = 0; o < n; ++o) {
+      for (int i = 0; i < s.length; ++i) {
+        const std::ptrdiff_t k = s.cell0 + i;
+        const bool exists = bond_exists(*m_, k, o);
+        const bool alive = exists && !is_cracked(k, o);
+        if (B.has_bond_state && alive) {
+          B.alive[s.bits + static_cast<std::size_t>(o) * s.words + i / 64] |= std::uint64_t{1} << (i % 64);
+        }
+        if (s.deep || !exists) continue;
+        const BondValues c = bond_coefs(k, o);
+        const std::size_t at = s.coef + static_cast<std::size_t>(o) * s.length + i;
+        for (int q = 0; q < kChannelCount; ++q) {
+          if (!B.coef.shallow[q].empty()) B.coef.shallow[q][at] = c[q];
+        }
+      }
+    }
+  }
+}
+
+// Initial family weight (eq. 28 denominator) and the bond count.
+void ModelBuilder::count_families() {
+  BondSystem& B = m_->bonds;
+  const Stencil& st = B.stencil;
+  if (B.has_bond_state) B.family_weight.assign(m_->grid.cells(), 0.0);
+  std::size_t bonds = 0;
+  for (auto k : m_->points) {
+    double wsum = 0.0;
+    for (int o = 0; o < st.size(); ++o) {
+      if (!bond_exists(*m_, k, o)) continue;
+      wsum += st.weight[o];
+      bonds += !is_cracked(k, o);
+    }
+    if (B.has_bond_state) B.family_weight[k] = wsum;
+  }
+  B.bond_count = bonds;
+}
+
+void ModelBuilder::build_bonds() {
+  BondSystem& B = m_->bonds;
+  B.channels = m_->material->channels();
+  if (m_->damage) B.channels.add(Channel::CriticalExtension);
+  B.has_bond_state = static_cast<bool>(m_->damage) || !cracked_.empty();
+  PointClasses pc = classify_points();
+  fill_deep_tables(pc.representative);
+  merge_short_deep_runs(pc.table_of);
+  if (!B.use_neighbour_list) {
+    cut_segments(pc);
+    fill_segment_bonds();
+  }
+  count_families();
+}
+
+void ModelBuilder::build_neighbour_list() {
+  BondSystem& B = m_->bonds;
+  NeighbourList& l = B.list;
+  const Stencil& st = B.stencil;
+  l.point = m_->points;
+  l.begin.push_back(0);
+  for (auto k : m_->points) {
+    for (int o = 0; o < st.size(); ++o) {
+      const auto j = k + st.lin[o];
+      if (!bond_exists(*m_, k, o)) continue;
+      const BondValues c = bond_coefs(k, o);
+      l.neighbour.push_back(j);
+      l.xi_x.push_back(st.xi_x[o]);
+      l.xi_y.push_back(st.xi_y[o]);
+      l.length.push_back(st.length[o]);
+      l.weight.push_back(st.weight[o]);
+      l.offset.push_back(o);
+      for (int q = 0; q < kChannelCount; ++q) {
+        if (B.channels.has(static_cast<Channel>(q))) l.ch[q].push_back(c[q]);
+      }
+      l.alive.push_back(is_cracked(k, o) ? 0 : 1);
+    }
+    l.begin.push_back(l.neighbour.size());
+  }
+}
+
+}  // namespace pdsim

@@ -11,6 +11,9 @@ foreach(dir ${PDSIM_TEST_PLUGIN_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The out-of-tree example material, built here as a test-only plugin for
+# tests/physics/pmb_conical_test.cpp.
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples/plugins/pmb_conical ${CMAKE_CURRENT_BINARY_DIR}/plugins/pmb_conical)
 
 file(GLOB_RECURSE PDSIM_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp

@@ -3,7 +3,8 @@
 # recompiles the kernel sources with the flags of BUILD_DIR (default build/)
 # plus -fopt-info-vec, and lists per source line the loops GCC vectorised and
 # the vector width.  The kernel loops are the lines of the `omp simd` loops in
-# framework/src/materials/*_material.cpp and kernels/bond_loops.hpp.
+# kernels/bond_traversal.hpp (the bond loop and the fused damage loop of every
+# bond term) and kernels/bond_loops.hpp.
 #   scripts/vectorisation_report.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -42,9 +42,9 @@ void weigh_dilatation(const FieldView& f, const PointWeights& w, std::ptrdiff_t 
 
 // What a term needs of the deformed bond: nothing when linearised.
 template <bool Linear, class Bond>
-auto bond_state(const FieldView& f, const Bond& b) {
+[[gnu::always_inline]] inline auto bond_state(const Bond& b, int i) {
   if constexpr (Linear) return NoState{};
-  else return kinematics(f, b);
+  else return kinematics(b, i);
 }
 
 // Dilatation of point k: theta_k = D sum_j g Lambda (|y| - |xi|), with
@@ -54,15 +54,15 @@ auto bond_state(const FieldView& f, const Bond& b) {
 template <bool Linear>
 struct Dilatation {
   static constexpr int kSums = 1;
-  const FieldView& f;
+  FieldView f;
   const PointWeights& weights;
   double D;
   template <class Bond>
-  auto state(const Bond& b) const { return bond_state<Linear>(f, b); }
+  [[gnu::always_inline]] auto state(const Bond& b, int i) const { return bond_state<Linear>(b, i); }
   template <class Bond, class Kin>
-  std::array<double, 1> operator()(const Bond& b, const Kin& k) const {
-    const double g = b.template ch<Channel::Dilatation>();
-    if constexpr (Linear) return {g * linear_extension(f, b)};
+  [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, Kin k) const {
+    const double g = b.template ch<Channel::Dilatation>(i);
+    if constexpr (Linear) return {g * linear_extension(b, i)};
     else return {g * (b.g.len * b.g.len + k.dot) * k.inv_y * b.g.il * k.ext};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 1>& s) const {
@@ -79,14 +79,15 @@ struct DilatationFactors {
   double coef, sum;
 };
 template <bool TwoSided, class Bond>
-DilatationFactors dilatation_factors(const FieldView& f, const Stencil& st, const Bond& b) {
+[[gnu::always_inline]] inline DilatationFactors dilatation_factors(const FieldView& f, const Stencil& st, const Bond& b,
+                                                                   int i) {
   if constexpr (TwoSided) {
     double* const* H = f.htheta;
     const int o = b.g.o;
     return {b.g.w * b.g.il,
-            (H[0][b.k] + H[0][b.j]) + (H[1][b.k] + H[1][b.j]) * st.cos2[o] + (H[2][b.k] + H[2][b.j]) * st.sin2[o]};
+            (H[0][b.k(i)] + H[0][b.j(i)]) + (H[1][b.k(i)] + H[1][b.j(i)]) * st.cos2[o] + (H[2][b.k(i)] + H[2][b.j(i)]) * st.sin2[o]};
   } else {
-    return {b.template ch<Channel::Dilatation>(), f.theta[b.k] + f.theta[b.j]};
+    return {b.template ch<Channel::Dilatation>(i), f.theta[b.k(i)] + f.theta[b.j(i)]};
   }
 }
 
@@ -96,17 +97,17 @@ template <bool Linear, bool Moment>
 struct Force {
   static constexpr int kSums = 2;
   using Breaks = std::conditional_t<Linear, void, ExtensionBeyondCritical>;
-  const FieldView& f;
+  FieldView f;
   const Stencil& st;
   Constants c;
   template <class Bond>
-  auto state(const Bond& b) const { return bond_state<Linear>(f, b); }
+  [[gnu::always_inline]] auto state(const Bond& b, int i) const { return bond_state<Linear>(b, i); }
   template <class Bond, class Kin>
-  std::array<double, 2> operator()(const Bond& b, const Kin& k) const {
-    const DilatationFactors dil = dilatation_factors<Moment && !Bond::kDeep>(f, st, b);
-    const double kb = b.template ch<Channel::Stiffness>();
+  [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, Kin k) const {
+    const DilatationFactors dil = dilatation_factors<Moment && !Bond::kDeep>(f, st, b, i);
+    const double kb = b.template ch<Channel::Stiffness>(i);
     if constexpr (Linear) {
-      const double t = c.A * dil.coef * dil.sum + c.B * kb * linear_extension(f, b);
+      const double t = c.A * dil.coef * dil.sum + c.B * kb * linear_extension(b, i);
       return {t * b.g.nx, t * b.g.ny};
     } else {
       const double t =
@@ -122,14 +123,14 @@ struct Force {
 struct Energy {
   static constexpr int kSums = 1;
   static constexpr bool kEndWeights = true;
-  const FieldView& f;
+  FieldView f;
   double a_coef, delta;
   double* W;
   template <class Bond>
-  BondKinematics state(const Bond& b) const { return kinematics(f, b); }
+  BondKinematics state(const Bond& b, int i) const { return kinematics(b, i); }
   template <class Bond>
-  std::array<double, 1> operator()(const Bond& b, const BondKinematics& k) const {
-    return {b.own(b.template ch<Channel::Stiffness>()) * k.ext * k.ext};
+  [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, BondKinematics k) const {
+    return {b.own(i, b.template ch<Channel::Stiffness>(i)) * k.ext * k.ext};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 1>& s) const {
     const double th = f.theta[cell];
@@ -147,9 +148,9 @@ struct RowsDilatation {
   Constants c;
   double* T;
   template <class Bond>
-  std::array<double, 1> operator()(const Bond& b, NoState) const {
+  [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, NoState) const {
     const double an = std::abs(b.g.nx) + std::abs(b.g.ny);
-    return {2.0 * c.D * b.template ch<Channel::Dilatation>() * an};
+    return {2.0 * c.D * b.template ch<Channel::Dilatation>(i) * an};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 1>& s) const {
     T[cell] = weights.has_dilatation() ? s[0] * weights.h_bound(cell) : s[0];
@@ -170,15 +171,15 @@ struct Rows {
   double* diag_x;
   double* diag_y;
   template <class Bond>
-  std::array<double, 8> operator()(const Bond& b, NoState) const {
+  [[gnu::always_inline]] std::array<double, 8> operator()(const Bond& b, int i, NoState) const {
     const bool moment = weights.has_dilatation();
     const double nx = b.g.nx, ny = b.g.ny;
     const double anx = std::abs(nx), any = std::abs(ny), an = anx + any;
-    const double g = b.template ch<Channel::Dilatation>(), kb = c.B * b.template ch<Channel::Stiffness>();
+    const double g = b.template ch<Channel::Dilatation>(i), kb = c.B * b.template ch<Channel::Stiffness>(i);
     const double wl = b.g.w * b.g.il;
     const double gdil = moment ? wl : g;
-    const double gj = moment ? wl * weights.h_at(b.j, st, b.g.o) : g;
-    const double dil = std::abs(c.A) * gdil * (T[b.k] + T[b.j]);
+    const double gj = moment ? wl * weights.h_at(b.j(i), st, b.g.o) : g;
+    const double dil = std::abs(c.A) * gdil * (T[b.k(i)] + T[b.j(i)]);
     return {2.0 * kb * anx * an + dil * anx, 2.0 * kb * any * an + dil * any, kb * nx * nx, kb * ny * ny,
             g * nx, g * ny, gj * gj * nx * nx, gj * gj * ny * ny};
   }

@@ -17,7 +17,7 @@ struct BondKinematics {
   double dot;     // xi . eta
 };
 
-inline BondKinematics bond_kinematics(double xx, double xy, double len, double ex, double ey) {
+[[gnu::always_inline]] inline BondKinematics bond_kinematics(double xx, double xy, double len, double ex, double ey) {
   const double yx = xx + ex, yy = xy + ey;
   const double yl = std::sqrt(yx * yx + yy * yy);
   const double dot = xx * ex + xy * ey;

@@ -21,12 +21,12 @@ namespace pdsim::kernels {
 struct PmbForce {
   static constexpr int kSums = 2;
   using Breaks = ExtensionBeyondCritical;
-  const FieldView& f;
+  FieldView f;
   template <class Bond>
-  BondKinematics state(const Bond& b) const { return kinematics(f, b); }
+  [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const { return kinematics(b, i); }
   template <class Bond>
-  std::array<double, 2> operator()(const Bond& b, const BondKinematics& k) const {
-    const double t = b.template ch<Channel::Stiffness>() * k.ext * k.inv_y;
+  [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, BondKinematics k) const {
+    const double t = b.template ch<Channel::Stiffness>(i) * k.ext * k.inv_y;
     return {t * k.yx, t * k.yy};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 2>& s) const { write_force(f, cell, s); }
@@ -35,10 +35,10 @@ struct PmbForce {
 // Linearised force: s = n . eta / |xi|, e = n.
 struct PmbLinearForce {
   static constexpr int kSums = 2;
-  const FieldView& f;
+  FieldView f;
   template <class Bond>
-  std::array<double, 2> operator()(const Bond& b, NoState) const {
-    const double t = b.template ch<Channel::Stiffness>() * linear_extension(f, b);
+  [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, NoState) const {
+    const double t = b.template ch<Channel::Stiffness>(i) * linear_extension(b, i);
     return {t * b.g.nx, t * b.g.ny};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 2>& s) const { write_force(f, cell, s); }
@@ -50,13 +50,13 @@ struct PmbLinearForce {
 struct PmbEnergy {
   static constexpr int kSums = 1;
   static constexpr bool kEndWeights = true;
-  const FieldView& f;
+  FieldView f;
   double* W;
   template <class Bond>
-  BondKinematics state(const Bond& b) const { return kinematics(f, b); }
+  [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const { return kinematics(b, i); }
   template <class Bond>
-  std::array<double, 1> operator()(const Bond& b, const BondKinematics& k) const {
-    return {0.25 * b.own(b.template ch<Channel::Stiffness>()) * k.ext * k.ext};
+  [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, BondKinematics k) const {
+    return {0.25 * b.own(i, b.template ch<Channel::Stiffness>(i)) * k.ext * k.ext};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 1>& s) const { W[cell] = s[0]; }
 };
@@ -68,8 +68,8 @@ struct PmbStiffnessRow {
   double* diag_x;
   double* diag_y;
   template <class Bond>
-  std::array<double, 4> operator()(const Bond& b, NoState) const {
-    const double k = b.template ch<Channel::Stiffness>(), nx = b.g.nx, ny = b.g.ny;
+  [[gnu::always_inline]] std::array<double, 4> operator()(const Bond& b, int i, NoState) const {
+    const double k = b.template ch<Channel::Stiffness>(i), nx = b.g.nx, ny = b.g.ny;
     const double an = std::abs(nx) + std::abs(ny);
     return {2.0 * k * std::abs(nx) * an, 2.0 * k * std::abs(ny) * an, k * nx * nx, k * ny * ny};
   }

@@ -10,17 +10,20 @@
 //
 // A term T provides
 //   static constexpr int kSums;             per-point sums it accumulates
-//   std::array<double, kSums> operator()(const Bond&, const State&) const;
+//   std::array<double, kSums> operator()(const Bond&, int i, State) const;
 //   void finish(std::ptrdiff_t cell, const std::array<double, kSums>&) const;
 // and, where it needs them,
-//   State state(const Bond&) const;         per-bond kinematics (else NoState)
+//   State state(const Bond&, int i) const;  per-bond kinematics (else NoState)
 //   using Breaks = <damage test>;           a force term's damage test (void: none)
 //   static constexpr bool kEndWeights;      true when it reads bond.own()
-// and is called with a StencilBond or a ListBond, which have one interface:
-// geometry g, end points k and j, channels ch<C>() and own(v).
+// with Bond a StencilBonds (the bonds of one offset of a segment) or a
+// ListBond, and i the bond's index in it: one interface, geometry g, end
+// points k(i) and j(i), eta = u_j - u_k as ex(i), ey(i), channels ch<C>(i)
+// and own(i, v).  State and sums pass by value.
 #include <array>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 #include "pdsim/interfaces/material.hpp"
 #include "pdsim/kernels/bond_loops.hpp"
@@ -45,37 +48,54 @@ inline BondGeometry list_geometry(const NeighbourList& l, std::size_t q) {
   return {l.xi_x[q], l.xi_y[q], l.length[q], il, l.xi_x[q] * il, l.xi_y[q] * il, l.weight[q], l.offset[q]};
 }
 
-// Bond i of one offset of a stencil segment.
+// The bonds of one offset of a stencil segment: bond i joins point
+// k = cell0 + i to j = k + lin.  Terms read a bond as (view, i): a view is
+// made once per offset, outside the vectorised loop, and only the scalar i
+// enters the loop (an aggregate made per bond inside an `omp simd` loop and
+// passed on by reference is kept in memory, and the loop is not vectorised).
 template <bool Deep>
-struct StencilBond {
+struct StencilBonds {
   static constexpr bool kDeep = Deep;  // every neighbour has the point's own weights
-  const BondGeometry& g;
-  const OffsetCoefs<Deep>& c;
+  BondGeometry g;
+  OffsetCoefs<Deep> c;
   const double* share;  // per-end weights of end k (null: 1)
-  std::ptrdiff_t k, j;
-  int i;
+  std::ptrdiff_t k0, j0;
+  const double* __restrict uxk;
+  const double* __restrict uyk;
+  const double* __restrict uxj;
+  const double* __restrict uyj;
+  [[gnu::always_inline]] std::ptrdiff_t k(int i) const { return k0 + i; }
+  [[gnu::always_inline]] std::ptrdiff_t j(int i) const { return j0 + i; }
+  // eta = u_j - u_k.
+  [[gnu::always_inline]] double ex(int i) const { return uxj[i] - uxk[i]; }
+  [[gnu::always_inline]] double ey(int i) const { return uyj[i] - uyk[i]; }
   template <Channel C>
-  double ch() const {
+  [[gnu::always_inline]] double ch(int i) const {
     return c[C][i];
   }
   // The part of a symmetric bond value v that belongs to end k: with the
   // moment correction's per-end weights v 2 g_k / (g_k + g_j) (theory.md
   // §5.2), else v.  Read only by terms with kEndWeights.
-  double own(double v) const { return share ? v * share[i] : v; }
+  [[gnu::always_inline]] double own(int i, double v) const { return share ? v * share[i] : v; }
 };
 
-// Listed bond q from point k to point j.
+// Listed bond q from point k to point j (the index i is not used).
 struct ListBond {
   static constexpr bool kDeep = false;
-  const BondGeometry& g;
+  BondGeometry g;
   const BondSystem& b;
   std::size_t q;
-  std::ptrdiff_t k, j;
+  std::ptrdiff_t kk, jj;
+  double eta_x, eta_y;
+  std::ptrdiff_t k(int) const { return kk; }
+  std::ptrdiff_t j(int) const { return jj; }
+  double ex(int) const { return eta_x; }
+  double ey(int) const { return eta_y; }
   template <Channel C>
-  double ch() const {
+  double ch(int) const {
     return b.list.ch[static_cast<int>(C)][q];
   }
-  double own(double v) const { return b.weights.empty() ? v : v * own_energy_share(b, k, j, g.o); }
+  double own(int, double v) const { return b.weights.empty() ? v : v * own_energy_share(b, kk, jj, g.o); }
 };
 
 // No per-bond state (terms that need only the reference bond).
@@ -94,12 +114,25 @@ inline constexpr bool kTermEndWeights = [] {
 }();
 
 template <class Term, class Bond>
-concept HasState = requires(const Term& t, const Bond& b) { t.state(b); };
+concept HasState = requires(const Term& t, const Bond& b) { t.state(b, 0); };
 
 template <class Term, class Bond>
-inline auto term_state(const Term& term, const Bond& b) {
-  if constexpr (HasState<Term, Bond>) return term.state(b);
+[[gnu::always_inline]] inline auto term_state(const Term& term, const Bond& b, int i) {
+  if constexpr (HasState<Term, Bond>) return term.state(b, i);
   else return NoState{};
+}
+
+// acc[q][i] += r[q] for a live bond, unrolled over q: a loop over the sums
+// inside the bond loop would keep r in memory and stop the vectoriser.
+template <std::size_t N, std::size_t... Q>
+[[gnu::always_inline]] inline void accumulate_each(double (&acc)[N][kMaxSegmentLength], int i, bool live,
+                                                   std::array<double, N> r, std::index_sequence<Q...>) {
+  ((acc[Q][i] += live ? std::get<Q>(r) : 0.0), ...);
+}
+template <std::size_t N>
+[[gnu::always_inline]] inline void accumulate(double (&acc)[N][kMaxSegmentLength], int i, bool live,
+                                              std::array<double, N> r) {
+  accumulate_each(acc, i, live, r, std::make_index_sequence<N>{});
 }
 
 // One stencil segment: per offset one unit-stride loop over the segment's
@@ -108,8 +141,9 @@ inline auto term_state(const Term& term, const Bond& b) {
 // which bonds broke (the same arithmetic, so the same bonds:
 // -ffp-contract=off).
 template <bool Deep, bool Bits, class Term>
-void stencil_segment(const KernelArgs& a, const Segment& s, const Term& term) {
-  constexpr int N = Term::kSums;
+void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_term) {
+  const Term segment_term = shared_term;
+  constexpr std::size_t N = Term::kSums;
   alignas(64) double acc[N][kMaxSegmentLength] = {};
   alignas(64) double share[kMaxSegmentLength];
   const bool own = kTermEndWeights<Term> && !Deep && !a.bonds.weights.empty();
@@ -118,69 +152,70 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& term) {
   segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c, auto tag,
                                                     const unsigned char* on, unsigned char* over, int first,
                                                     int last) -> bool {
-    const BondGeometry g = stencil_geometry(st, o);
-    const double* sh = own ? own_energy_share(a.bonds, s, o, lin, share) : nullptr;
-    const std::ptrdiff_t k0 = s.cell0, j0 = s.cell0 + lin;
-    const auto bond = [&](int i) { return StencilBond<Deep>{g, c, sh, k0 + i, j0 + i, i}; };
-    const auto alive = [&](int i) { return bond_on<Deep, Bits>(tag, on, c[Channel::Stiffness][i], i); };
+    const Term term = segment_term;  // this function's own: its pointers are loop-invariant
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
+    const StencilBonds<Deep> b{stencil_geometry(st, o),
+                               c,
+                               own ? own_energy_share(a.bonds, s, o, lin, share) : nullptr,
+                               s.cell0,
+                               s.cell0 + lin,
+                               uxk,
+                               uyk,
+                               uxk + lin,
+                               uyk + lin};
+    const auto alive = [&](int i) __attribute__((always_inline)) {
+      return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
+    };
     if constexpr (kTermBreaks<Term>) {
       if (damage) {
         using Breaks = typename Term::Breaks;
         int any = 0;
 #pragma omp simd reduction(| : any)
         for (int i = first; i < last; ++i) {
-          const StencilBond<Deep> b = bond(i);
-          const auto kin = term_state(term, b);
-          const bool al = alive(i), brk = Breaks{}(b, kin);
+          // The state is made twice and merged by the compiler: a named
+          // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
+          const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
           any |= static_cast<int>(al & brk);
-          const bool live = al & !brk;
-          const std::array<double, N> r = term(b, kin);
-          for (int q = 0; q < N; ++q) acc[q][i] += live ? r[q] : 0.0;
+          accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
         }
         if (!any) return false;
-        for (int i = first; i < last; ++i) {
-          const StencilBond<Deep> b = bond(i);
-          over[i] = alive(i) && Breaks{}(b, term_state(term, b));
-        }
+        for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
         return true;
       }
     }
     (void)over;
 #pragma omp simd
-    for (int i = first; i < last; ++i) {
-      const StencilBond<Deep> b = bond(i);
-      const bool live = alive(i);
-      const std::array<double, N> r = term(b, term_state(term, b));
-      for (int q = 0; q < N; ++q) acc[q][i] += live ? r[q] : 0.0;
-    }
+    for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
     return false;
   });
   for (int i = 0; i < s.length; ++i) {
     std::array<double, N> sums;
-    for (int q = 0; q < N; ++q) sums[q] = acc[q][i];
-    term.finish(s.cell0 + i, sums);
+    for (std::size_t q = 0; q < N; ++q) sums[q] = acc[q][i];
+    segment_term.finish(s.cell0 + i, sums);
   }
 }
 
 // The listed points [block.begin, block.end), one bond at a time.
 template <class Term>
-void list_points(const KernelArgs& a, Block block, const Term& term) {
-  constexpr int N = Term::kSums;
+void list_points(const KernelArgs& a, Block block, const Term& shared_term) {
+  const Term term = shared_term;
+  constexpr std::size_t N = Term::kSums;
   const NeighbourList& l = a.bonds.list;
   for (std::size_t p = block.begin; p < block.end; ++p) {
     std::array<double, N> acc{};
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
-      const BondGeometry g = list_geometry(l, q);
-      const ListBond b{g, a.bonds, q, k, j};
-      const auto kin = term_state(term, b);
+      const ListBond b{list_geometry(l, q), a.bonds, q, k, j, a.fields.ux[j] - a.fields.ux[k],
+                       a.fields.uy[j] - a.fields.uy[k]};
+      const auto kin = term_state(term, b, 0);
       if constexpr (kTermBreaks<Term>) {
-        if (a.damage && on && typename Term::Breaks{}(b, kin)) {
+        if (a.damage && on && typename Term::Breaks{}(b, 0, kin)) {
           a.list_alive[q] = 0;
           on = false;
         }
       }
-      const std::array<double, N> r = term(b, kin);
-      for (int c = 0; c < N; ++c) acc[c] += on ? r[c] : 0.0;
+      const std::array<double, N> r = term(b, 0, kin);
+      for (std::size_t c = 0; c < N; ++c) acc[c] += on ? r[c] : 0.0;
     });
     term.finish(l.point[p], acc);
   }
@@ -201,23 +236,22 @@ void for_bonds(const KernelArgs& a, Block block, const Term& term) {
 // The damage test of a force term (theory.md §6, erratum E3): a bond whose
 // extension |y| - |xi| exceeds its critical extension s0 |xi| breaks for good.
 struct ExtensionBeyondCritical {
-  template <class Bond, class Kin>
-  bool operator()(const Bond& b, const Kin& kin) const {
-    return kin.ext > b.template ch<Channel::CriticalExtension>();
+  template <class Bond>
+  [[gnu::always_inline]] bool operator()(const Bond& b, int i, BondKinematics kin) const {
+    return kin.ext > b.template ch<Channel::CriticalExtension>(i);
   }
 };
 
-// Per-bond kinematics for terms that need the deformed bond, from the
-// displacements of both ends.
+// Per-bond kinematics for terms that need the deformed bond.
 template <class Bond>
-inline BondKinematics kinematics(const FieldView& f, const Bond& b) {
-  return bond_kinematics(b.g.xx, b.g.xy, b.g.len, f.ux[b.j] - f.ux[b.k], f.uy[b.j] - f.uy[b.k]);
+[[gnu::always_inline]] inline BondKinematics kinematics(const Bond& b, int i) {
+  return bond_kinematics(b.g.xx, b.g.xy, b.g.len, b.ex(i), b.ey(i));
 }
 
 // The linearised extension n . eta of a bond.
 template <class Bond>
-inline double linear_extension(const FieldView& f, const Bond& b) {
-  return b.g.nx * (f.ux[b.j] - f.ux[b.k]) + b.g.ny * (f.uy[b.j] - f.uy[b.k]);
+[[gnu::always_inline]] inline double linear_extension(const Bond& b, int i) {
+  return b.g.nx * b.ex(i) + b.g.ny * b.ey(i);
 }
 
 // The force density f_k, the sums of a force term.

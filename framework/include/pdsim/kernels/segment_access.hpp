@@ -13,7 +13,7 @@ template <bool Deep>
 struct Coef {
   const double* p = nullptr;
   double v = 0.0;
-  double operator[](int i) const {
+  [[gnu::always_inline]] double operator[](int i) const {
     if constexpr (Deep) {
       (void)i;
       return v;
@@ -28,7 +28,7 @@ struct Coef {
 template <bool Deep>
 struct OffsetCoefs {
   Coef<Deep> ch[kChannelCount];
-  const Coef<Deep>& operator[](Channel c) const { return ch[static_cast<int>(c)]; }
+  [[gnu::always_inline]] const Coef<Deep>& operator[](Channel c) const { return ch[static_cast<int>(c)]; }
 };
 
 template <bool Deep>

@@ -9,8 +9,8 @@ cmake_minimum_required(VERSION 3.20)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(pmb_conical LANGUAGES CXX)
 endif()
-if(NOT TARGET pdsim_framework)
-  find_package(pdsim REQUIRED)
+if(NOT TARGET pdsim_core)
+  find_package(pdsim 0.1 REQUIRED)  # -DCMAKE_PREFIX_PATH=<the SDK prefix>
 endif()
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)

@@ -17,19 +17,13 @@ struct BondKinematics {
   double dot;     // xi . eta
 };
 
-inline BondKinematics bond_kinematics(double xx, double xy, double len, double ex, double ey) {
+[[gnu::always_inline]] inline BondKinematics bond_kinematics(double xx, double xy, double len, double ex, double ey) {
   const double yx = xx + ex, yy = xy + ey;
   const double yl = std::sqrt(yx * yx + yy * yy);
   const double dot = xx * ex + xy * ey;
   const double sum = yl + len;
   const double q = 1.0 / (yl * sum);
   return {(2.0 * dot + ex * ex + ey * ey) * q * yl, yx, yy, q * sum, dot};
-}
-
-// Lambda: cosine between xi and y (paper eq. 7 with the lost dot product,
-// theory.md §13, erratum E6) = (|xi|^2 + xi.eta) / (|xi| |y|).
-inline double bond_lambda(const BondKinematics& b, double len, double inv_len) {
-  return (len * len + b.dot) * b.inv_y * inv_len;
 }
 
 }  // namespace pdsim::kernels

@@ -30,9 +30,15 @@ const Registry& registry() {
 const char* material(int which) {
   switch (which) {
     case 0: return "type = \"bb_isotropic\"\nyoungs_modulus = 200e9\ndensity = 7800.0\nenergy_release_rate = 1e4\n";
-    case 1: return "type = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = 7800.0\nenergy_release_rate = 1e4\n";
-    case 2: return "type = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\nfracture_toughness = 58.4e6\norientation_deg = 30.0\n";
-    default: return "type = \"bb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\nfracture_toughness = 58.4e6\norientation_deg = 0.0\n";
+    case 1:
+      return "type = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = "
+             "7800.0\nenergy_release_rate = 1e4\n";
+    case 2:
+      return "type = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\nfracture_toughness "
+             "= 58.4e6\norientation_deg = 30.0\n";
+    default:
+      return "type = \"bb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\nfracture_toughness = "
+             "58.4e6\norientation_deg = 0.0\n";
   }
 }
 const char* kNames[] = {"bb_isotropic", "osb_isotropic", "osb_cubic", "bb_cubic"};
@@ -49,7 +55,8 @@ Fixture make(int which, int n, double m, bool damage, const std::string& surface
   const std::string L = format_real(n * 1e-3);
   const std::string text = "[scene]\nthickness = 1e-3\n[lattice]\nspacing = 1e-3\nhorizon_factor = " + format_real(m) +
                            "\n[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [" + L + ", " + L +
-                           "]\n[material]\n" + material(which) + (damage ? "[damage]\ntype = \"critical_stretch\"\n" : "") +
+                           "]\n[material]\n" + material(which) +
+                           (damage ? "[damage]\ntype = \"critical_stretch\"\n" : "") +
                            (surface.empty() ? "" : "[corrections]\nsurface = \"" + surface + "\"\n") +
                            "[solver]\ntype = \"velocity_verlet\"\nsteps = 0\n";
   Fixture f;
@@ -154,14 +161,14 @@ void BM_S43(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Force)->Apply(ForceArgs);
-BENCHMARK(BM_ForceCorrection)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_S43)
+BENCHMARK(BM_ForceCorrection)
     ->Args({0, 0})
-    ->Args({0, 1})
     ->Args({1, 0})
-    ->Args({2, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_S43)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LinearForce)->Args({1, 250, 60, 0})->Args({2, 250, 60, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -4,4 +4,6 @@
 #include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/plugin/plugin_api.hpp"
 
-int pdsim::built_plugin_abi() { return kPluginAbiVersion; }
+int pdsim::built_plugin_abi() {
+  return kPluginAbiVersion;
+}

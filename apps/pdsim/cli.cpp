@@ -15,22 +15,25 @@ namespace {
 
 po::options_description visible_options() {
   po::options_description d("Options");
-  d.add_options()                                                                    //
+  d.add_options()                                                                                                  //
       ("set", po::value<std::vector<std::string>>()->composing(), "KEY=VALUE: override a scene key (repeatable)")  //
       ("unset", po::value<std::vector<std::string>>()->composing(),
-       "KEY: remove a scene key, table or named entry (repeatable; applied before every --set)")  //
-      ("out", po::value<std::string>(), "DIR: output directory (overrides output.directory)")  //
-      ("threads", po::value<int>(), "N: OpenMP threads (default: all cores)")           //
+       "KEY: remove a scene key, table or named entry (repeatable; applied before every --set)")              //
+      ("out", po::value<std::string>(), "DIR: output directory (overrides output.directory)")                 //
+      ("threads", po::value<int>(), "N: OpenMP threads (default: all cores)")                                 //
       ("plugin-path", po::value<std::vector<std::string>>()->composing(), "DIR: also load plugins from DIR")  //
-      ("resume", "run: continue from the newest complete checkpoint in the output directory; study: keep the "
-                 "cases that completed")  //
-      ("overwrite", "run, compare: remove the outputs of an earlier run in the output directory first (without it, "
-                    "such a directory is refused)")  //
-      ("quiet", "no progress line")                                                     //
-      ("linear", "compare: solve the linearised PD problem (solver.type = cg_static) whatever the scene's "
-                 "static solver, so that PD and the linear reference differ by discretisation only")  //
-      ("verbose", "study: show each run's progress line and warnings")                  //
-      ("help,h", "this help")                                                           //
+      ("resume",
+       "run: continue from the newest complete checkpoint in the output directory; study: keep the "
+       "cases that completed")  //
+      ("overwrite",
+       "run, compare: remove the outputs of an earlier run in the output directory first (without it, "
+       "such a directory is refused)")  //
+      ("quiet", "no progress line")     //
+      ("linear",
+       "compare: solve the linearised PD problem (solver.type = cg_static) whatever the scene's "
+       "static solver, so that PD and the linear reference differ by discretisation only")  //
+      ("verbose", "study: show each run's progress line and warnings")                      //
+      ("help,h", "this help")                                                               //
       ("version", "print the version");
   return d;
 }
@@ -41,7 +44,8 @@ std::string usage() {
   std::ostringstream os;
   os << "pdsim: peridynamics for fracture in cubic crystals\n\n"
         "Usage:\n"
-        "  pdsim run SCENE.toml [--set KEY=VALUE]... [--unset KEY]... [--out DIR] [--threads N] [--resume | --overwrite]\n"
+        "  pdsim run SCENE.toml [--set KEY=VALUE]... [--unset KEY]... [--out DIR] [--threads N] [--resume | "
+        "--overwrite]\n"
         "  pdsim check SCENE.toml [--set KEY=VALUE]...   validate, print the resolved scene\n"
         "  pdsim compare SCENE.toml [--set KEY=VALUE]... [--out DIR] [--threads N] [--linear]\n"
         "                                                run a static scene and its [reference] solver (default\n"

@@ -6,17 +6,17 @@
 namespace pdsim::cli {
 
 struct Options {
-  std::string command;              // run | check | plugins | ...
-  std::vector<std::string> args;    // positional arguments after the command
+  std::string command;                 // run | check | plugins | ...
+  std::vector<std::string> args;       // positional arguments after the command
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string out;
   int threads = 0;
   std::vector<std::string> plugin_paths;
   bool resume = false;
-  bool overwrite = false;           // run, compare: replace an earlier run's outputs in --out
+  bool overwrite = false;  // run, compare: replace an earlier run's outputs in --out
   bool quiet = false;
-  bool linear = false;              // compare: the linearised PD solution (cg_static)
-  bool verbose = false;             // study: each run's progress line and warnings
+  bool linear = false;   // compare: the linearised PD solution (cg_static)
+  bool verbose = false;  // study: each run's progress line and warnings
   bool help = false;
   bool version = false;
 };

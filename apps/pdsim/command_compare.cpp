@@ -39,9 +39,10 @@ int command_compare(const Registry& registry, const Options& o) {
   const ComparisonReport& report = c.report;
   std::cerr << "pdsim: compare: displacement error " << format_sig(100.0 * report.field.rel_l2, 3)
             << " % (relative L2 over " << report.field.points << " points), max " << format_sig(report.field.max_abs, 3)
-            << " m of " << format_sig(report.field.reference_max, 3) << " m; PD " << format_sig(c.summary.wall_seconds, 3)
-            << " s, " << report.reference << " " << format_sig(report.reference_wall_seconds, 3) << " s (" << report.dofs
-            << " dofs); outputs in " << c.dir.string() << "\n";
+            << " m of " << format_sig(report.field.reference_max, 3) << " m; PD "
+            << format_sig(c.summary.wall_seconds, 3) << " s, " << report.reference << " "
+            << format_sig(report.reference_wall_seconds, 3) << " s (" << report.dofs << " dofs); outputs in "
+            << c.dir.string() << "\n";
   return kExitOk;
 }
 

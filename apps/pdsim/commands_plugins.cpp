@@ -122,8 +122,9 @@ int command_plugins(const Registry& registry, const Options& o) {
 }
 
 int command_keys() {
-  std::printf("Scene keys of the framework (the sections that select a plugin by `type` take that\n"
-              "plugin's parameters as well: pdsim plugins NAME)\n\n");
+  std::printf(
+      "Scene keys of the framework (the sections that select a plugin by `type` take that\n"
+      "plugin's parameters as well: pdsim plugins NAME)\n\n");
   std::printf("  %-26s %-16s %-12s %s\n", "KEY", "TYPE", "UNIT", "DEFAULT");
   print_schema(scene_schema(), "  ");
   return kExitOk;

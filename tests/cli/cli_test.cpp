@@ -88,8 +88,7 @@ TEST(Cli, CheckValidScenePrintsTheResolvedScene) {
 
 TEST(Cli, CheckAppliesOverrides) {
   ScratchDir dir("cli-check-set");
-  const CommandResult r =
-      run_pdsim({"check", scene_file(dir, tiny_scene()), "--set", "material.youngs_modulus=123e9"});
+  const CommandResult r = run_pdsim({"check", scene_file(dir, tiny_scene()), "--set", "material.youngs_modulus=123e9"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_CONTAINS(r.output, "123");
   const CommandResult bad = run_pdsim({"check", scene_file(dir, tiny_scene()), "--set", "boundary.nosuch.side=left"});
@@ -172,9 +171,8 @@ TEST(Cli, KeysPrintsTheFrameworkSchema) {
   }
   // The keys of the built-in variants too: body shapes, cut-outs, boundary types.
   for (const char* s : {"shape = \"rectangle\":", "shape = \"semicircle\":", "opening", "center",
-                        "type = \"traction\":", "type = \"velocity\":", "type = \"fixed\":", "components",
-                        "ramp_time", "m/s", "Pa", "allowed: one of: fixed, traction, velocity",
-                        "a registered material plugin"}) {
+                        "type = \"traction\":", "type = \"velocity\":", "type = \"fixed\":", "components", "ramp_time",
+                        "m/s", "Pa", "allowed: one of: fixed, traction, velocity", "a registered material plugin"}) {
     EXPECT_CONTAINS(r.output, s);
   }
 }
@@ -299,7 +297,8 @@ TEST(Cli, RunWritesEveryOutput) {
   EXPECT_LE(s.at("dt").get<double>(), s.at("dt_stable").get<double>());
   EXPECT_TRUE(s.at("warnings").is_array());
   EXPECT_TRUE(s.at("crack").is_object());
-  for (const char* key : {"initiation_time", "length", "average_speed"}) EXPECT_TRUE(s.at("crack").contains(key)) << key;
+  for (const char* key : {"initiation_time", "length", "average_speed"})
+    EXPECT_TRUE(s.at("crack").contains(key)) << key;
 
   // energy.csv and crack.csv have the documented columns.
   EXPECT_EQ(read_text(out / "energy.csv").rfind("time,kinetic,strain,external_work", 0), 0u);
@@ -315,9 +314,8 @@ TEST(Cli, NumericalBlowUpExitsWithThree) {
   ScratchDir dir("cli-unstable");
   const std::string path = scene_file(dir, tiny_scene());
   // First the stable step of this lattice, from a run of no steps.
-  const CommandResult probe =
-      run_pdsim({"run", path, "--out", (dir / "probe").string(), "--quiet", "--threads", "1", "--set",
-                 "solver.steps=0"});
+  const CommandResult probe = run_pdsim(
+      {"run", path, "--out", (dir / "probe").string(), "--quiet", "--threads", "1", "--set", "solver.steps=0"});
   ASSERT_EQ(probe.exit_code, 0) << probe.output;
   const double dt_stable = json_number(dir / "probe" / "summary.json", "dt_stable");
   ASSERT_GT(dt_stable, 0.0);
@@ -329,8 +327,8 @@ TEST(Cli, NumericalBlowUpExitsWithThree) {
       run_pdsim({"run", path, "--out", (dir / "refused").string(), "--quiet", "--threads", "1", "--set", dt});
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   // ... and blows up with it.
-  const CommandResult r = run_pdsim({"run", path, "--out", (dir / "out").string(), "--quiet", "--threads", "1", "--set", dt, "--set",
-                                     "solver.allow_unstable=true", "--set", "solver.steps=2000"});
+  const CommandResult r = run_pdsim({"run", path, "--out", (dir / "out").string(), "--quiet", "--threads", "1", "--set",
+                                     dt, "--set", "solver.allow_unstable=true", "--set", "solver.steps=2000"});
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_CONTAINS(r.output, "step");
   EXPECT_CONTAINS(r.output, "point");

@@ -91,7 +91,9 @@ std::pair<int, int> png_size(const fs::path& p) {
   return {static_cast<int>(be32(16)), static_cast<int>(be32(20))};
 }
 
-bool gnuplot_here() { return !find_gnuplot().empty(); }
+bool gnuplot_here() {
+  return !find_gnuplot().empty();
+}
 
 std::string damage_scene() {
   std::string text = tiny_scene();
@@ -397,8 +399,8 @@ log_y = true
   EXPECT_CONTAINS(dat, "# series 1: lattice.spacing = " + csv.rows[1].at("lattice.spacing"));
   EXPECT_CONTAINS(dat, "# series 2: Pareto front");
   // A dynamic solver cannot be compared: a failed case.
-  const CommandResult dyn = study(dir / "c.toml", dir / "dyn", {"--set", "solver.type=velocity_verlet", "--set",
-                                                                 "solver.steps=5"});
+  const CommandResult dyn =
+      study(dir / "c.toml", dir / "dyn", {"--set", "solver.type=velocity_verlet", "--set", "solver.steps=5"});
   EXPECT_EQ(dyn.exit_code, 1) << dyn.output;
   EXPECT_CONTAINS(read_text(dir / "dyn" / "results.csv"), "compares static solutions");
 }
@@ -438,8 +440,9 @@ TEST(StudyCommand, HelpNamesTheCommand) {
 TEST(StudyCommand, RepeatReportsTheMedianAndTheRange) {
   ScratchDir dir("study-repeat");
   write_text(dir / "tiny.toml", tiny_scene());
-  write_text(dir / "s.toml",
-             "[study]\nscene = \"tiny.toml\"\nrepeat = 3\n[[case]]\nname = \"three\"\n[[case]]\nname = \"two\"\nrepeat = 2\n");
+  write_text(
+      dir / "s.toml",
+      "[study]\nscene = \"tiny.toml\"\nrepeat = 3\n[[case]]\nname = \"three\"\n[[case]]\nname = \"two\"\nrepeat = 2\n");
   const CommandResult r = study(dir / "s.toml", dir / "out");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Csv csv = read_csv(dir / "out" / "results.csv");

@@ -59,9 +59,10 @@ TEST(TypedBoundaries, UnknownTypeAndSideAreInputErrorsAtTheirKeys) {
 
 TEST(TypedBoundaries, NoFailZonesAreTyped) {
   std::string text = tiny_scene();
-  text.append("\n[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.01\n"
-              "[[damage.no_fail]]\nside = \"right\"\nwidth = 2.0e-3\n"
-              "[[damage.no_fail]]\nregion = { min = [0.0, 0.0], max = [0.005, 0.01] }\n");
+  text.append(
+      "\n[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.01\n"
+      "[[damage.no_fail]]\nside = \"right\"\nwidth = 2.0e-3\n"
+      "[[damage.no_fail]]\nregion = { min = [0.0, 0.0], max = [0.005, 0.01] }\n");
   const Scene scene = scene_from_text(text);
   const auto& z = scene.no_fail_zones();
   ASSERT_EQ(z.size(), 2u);

@@ -66,9 +66,9 @@ TEST(CrackAnalysis, SeparatePiecesAreThoseApartFromRootsAndZoneAndLongerThanTwoS
   anchor[static_cast<std::size_t>(c.grid.index(0, 15))] = 0;
   std::vector<unsigned char> zone(c.grid.cells(), 0);
   zone[static_cast<std::size_t>(c.grid.index(25, 25))] = 1;
-  c.column(1, 14, 16);   // the main crack, at its root: not separate
-  c.column(10, 3, 6);    // a microcrack 3 dx long: separate
-  c.column(20, 3, 4);    // 1 dx long: a damaged spot, not a crack
+  c.column(1, 14, 16);  // the main crack, at its root: not separate
+  c.column(10, 3, 6);   // a microcrack 3 dx long: separate
+  c.column(20, 3, 4);   // 1 dx long: a damaged spot, not a crack
   c.mark(14, 20);
   c.mark(15, 21);
   c.mark(16, 22);        // diagonal, sqrt(8) = 2.83 dx: separate

@@ -41,8 +41,8 @@ std::string scene_with(const std::string& material) {
 }
 
 TEST(FrameArrays, IsotropicMaterialWritesNoOrientation) {
-  const auto names = array_names(
-      scene_with("type = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"), true);
+  const auto names =
+      array_names(scene_with("type = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"), true);
   EXPECT_FALSE(has(names, "orientation_deg"));
   // No [damage]: no damage array; one grain: no grain array; bond-based: no dilatation.
   EXPECT_FALSE(has(names, "damage"));
@@ -79,8 +79,9 @@ TEST(FrameArrays, ArraysCarryTheirUnits) {
 }
 
 TEST(FrameArrays, StaticsWritesNoVelocity) {
-  const std::string statics = edited(scene_with("type = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"),
-                                     "type = \"velocity_verlet\"\nsteps = 20\n", "type = \"cg_static\"\n");
+  const std::string statics =
+      edited(scene_with("type = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"),
+             "type = \"velocity_verlet\"\nsteps = 20\n", "type = \"cg_static\"\n");
   const auto names = array_names(statics, false);
   EXPECT_FALSE(has(names, "velocity"));
   EXPECT_TRUE(has(names, "displacement"));

@@ -103,7 +103,8 @@ TEST(Overrides, SetsAKeyOfANamedCutout) {
 }
 
 TEST(Overrides, BareWordsAreStrings) {
-  const Scene s = scene_from_text(tiny_scene(), {"scene.plane=strain", "scene.name=my run", "material.type=bb_isotropic"});
+  const Scene s =
+      scene_from_text(tiny_scene(), {"scene.plane=strain", "scene.name=my run", "material.type=bb_isotropic"});
   EXPECT_EQ(s.section("scene").string("plane"), "strain");
   EXPECT_EQ(s.section("scene").string("name"), "my run");
   EXPECT_EQ(s.context().plane, Plane::Strain);

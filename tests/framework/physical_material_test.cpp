@@ -72,7 +72,8 @@ TEST(PhysicalMaterial, BondBasedIsotropicAcceptsAnyPoissonRatioAndWarns) {
   Scene s = scene_from_text(text);
   EXPECT_TRUE(any_warning(s, "fixes Poisson's ratio at 0.333333 in plane stress")) << s.warnings().size();
   EXPECT_TRUE(any_warning(s, "nu = 0.25 is not represented"));
-  Scene exact = scene_from_text(edited(tiny_scene(), "density = 7800.0", "density = 7800.0\npoisson_ratio = 0.3333333333333333"));
+  Scene exact =
+      scene_from_text(edited(tiny_scene(), "density = 7800.0", "density = 7800.0\npoisson_ratio = 0.3333333333333333"));
   EXPECT_FALSE(any_warning(exact, "fixes Poisson's ratio"));
 }
 

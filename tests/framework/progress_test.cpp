@@ -24,7 +24,7 @@ TEST(Progress, TimeLeftFollowsTheResidualsDecay) {
 }
 
 TEST(Progress, NoDecayNoEstimate) {
-  EXPECT_LT(converging_time_left(5.0, 1.0, 1.0, 1e-8), 0.0);          // not fallen yet
+  EXPECT_LT(converging_time_left(5.0, 1.0, 1.0, 1e-8), 0.0);           // not fallen yet
   EXPECT_LT(converging_time_left(5.0, 1.0, std::nan(""), 1e-8), 0.0);  // a solver that cannot see it
   EXPECT_LT(converging_time_left(5.0, -1.0, 0.5, 1e-8), 0.0);          // no first residual
   EXPECT_EQ(converged_fraction(1.0, 1e-9, 1e-8), 1.0);                 // converged

@@ -140,8 +140,9 @@ TEST(Registry, FactoryOfTheWrongInterfaceIsAPluginError) {
   r.load_library(test_plugin_library("duplicate"));  // alone it loads: its objects are bare PluginObjects
   DirectArgs a(toml::table{});
   const Params p = a.params();
-  const std::string msg = plugin_error(
-      [&] { r.create<Material>(PluginKind::Material, "bb_isotropic", PluginArgs{p, a.scene}); });
+  const std::string msg = plugin_error([&] {
+    r.create<Material>(PluginKind::Material, "bb_isotropic", PluginArgs{p, a.scene});
+  });
   EXPECT_CONTAINS(msg, "wrong interface");
   EXPECT_CONTAINS(msg, "libpdsim_test_duplicate.so");
 }
@@ -151,8 +152,9 @@ TEST(Registry, FactoryThatThrowsIsAPluginErrorNamingPluginAndLibrary) {
   r.load_library(test_plugin_library("throwing"));
   DirectArgs a(toml::table{});
   const Params p = a.params();
-  const std::string msg =
-      plugin_error([&] { r.create<DamageModel>(PluginKind::Damage, "test_throws", PluginArgs{p, a.scene}); });
+  const std::string msg = plugin_error([&] {
+    r.create<DamageModel>(PluginKind::Damage, "test_throws", PluginArgs{p, a.scene});
+  });
   EXPECT_CONTAINS(msg, "'test_throws'");
   EXPECT_CONTAINS(msg, "libpdsim_test_throwing.so");
   EXPECT_CONTAINS(msg, "deliberate failure in set-up");  // the plugin's own reason

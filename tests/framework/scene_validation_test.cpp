@@ -172,9 +172,9 @@ TEST(SceneValidation, DuplicateEntryNamesAreAnError) {
 }
 
 TEST(SceneValidation, CollectsEveryError) {
-  std::string text = edited(tiny_scene(), "horizon_factor = 3.0", "horizon_factor = 100.0");     // range
-  text = edited(text, "density = 7800.0", "density = \"heavy\"");                               // type
-  text = edited(text, "steps = 20", "stesp = 20\nsteps = 20");                                   // unknown key
+  std::string text = edited(tiny_scene(), "horizon_factor = 3.0", "horizon_factor = 100.0");  // range
+  text = edited(text, "density = 7800.0", "density = \"heavy\"");                             // type
+  text = edited(text, "steps = 20", "stesp = 20\nsteps = 20");                                // unknown key
   const auto errors = errors_of(text);
   ASSERT_EQ(errors.size(), 3u);
   // In the order of the sections, each at its own place.
@@ -198,7 +198,8 @@ TEST(SceneValidation, TomlSyntaxErrorGivesTheLine) {
 
 TEST(SceneValidation, PluginCrossKeyChecksRun) {
   // An isotropic model takes the material once: E, or a cubic crystal, not both.
-  const std::string text = edited(tiny_scene(), "density = 7800.0", "density = 7800.0\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9");
+  const std::string text =
+      edited(tiny_scene(), "density = 7800.0", "density = 7800.0\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9");
   const std::string msg = single_error(text);
   expect_located(msg, position_of(text, "200.0e9"));
   EXPECT_CONTAINS(msg, "material.youngs_modulus");
@@ -268,15 +269,16 @@ TEST(SceneValidation, DefaultsAreFilledIn) {
   EXPECT_TRUE(boundaries[1].has("ramp_time"));
   EXPECT_TRUE(s.section("solver").has("safety_factor"));
   EXPECT_FALSE(s.section("solver").has("dt"));  // optional without a default stays unset
-  EXPECT_FALSE(s.has("damage"));                 // absent optional sections stay absent
+  EXPECT_FALSE(s.has("damage"));                // absent optional sections stay absent
 }
 
 TEST(SceneValidation, ResolvedTextReadsBackToTheSameScene) {
   std::string text = edited(tiny_scene(), "max = [0.02, 0.01]",
                             "max = [0.02, 0.01]\n\n[[body.cutout]]\nname = \"notch\"\nshape = \"square\"\n"
                             "center = [0.0, 0.005]\nsize = 2.0e-3\n");
-  text.append("\n[damage]\ntype = \"critical_stretch\"\n\n[[output.probe]]\nname = \"mid\"\n"
-              "from = [0.0, 0.005]\nto = [0.02, 0.005]\npoints = 11\n");
+  text.append(
+      "\n[damage]\ntype = \"critical_stretch\"\n\n[[output.probe]]\nname = \"mid\"\n"
+      "from = [0.0, 0.005]\nto = [0.02, 0.005]\npoints = 11\n");
   const Scene first = scene_from_text(text);
   const std::string resolved = first.resolved_text();
   const Scene second = load_scene_text(resolved, "test.toml", {}, plugins());

@@ -73,7 +73,7 @@ TEST_F(StudyFile, BaseSceneAloneIsOneCase) {
   EXPECT_TRUE(st.cases[0].settings.empty());
   EXPECT_TRUE(st.keys.empty());
   EXPECT_EQ(st.mode, StudyMode::Run);
-  EXPECT_EQ(st.name, "study");                // the file's stem
+  EXPECT_EQ(st.name, "study");  // the file's stem
   EXPECT_EQ(st.directory, "out/study");
   EXPECT_EQ(fs::path(st.scene), dir_ / "tiny.toml");  // relative to the study file
   EXPECT_EQ(st.scene_written, "tiny.toml");
@@ -198,8 +198,8 @@ lattice.spacing = 1.0e-3
 )");
   // coarse: 1 x 2; fine: 3 x 2; the unnamed one: 1 x 2.
   ASSERT_EQ(st.cases.size(), 2u + 6u + 2u);
-  EXPECT_EQ(st.keys, (std::vector<std::string>{"material.youngs_modulus", "lattice.spacing",
-                                               "lattice.horizon_factor", "solver.steps"}));
+  EXPECT_EQ(st.keys, (std::vector<std::string>{"material.youngs_modulus", "lattice.spacing", "lattice.horizon_factor",
+                                               "solver.steps"}));
   for (const auto& c : st.cases) {
     // [set] first, so a case's own value wins where it sets the same key.
     ASSERT_FALSE(c.settings.empty());
@@ -239,7 +239,8 @@ TEST_F(StudyFile, ShippedStudiesLoadAndEveryCaseSceneIsValid) {
 }
 
 TEST_F(StudyFile, CommandLineSetsAreFixedForEveryCase) {
-  const Study st = load(kHead + "[sweep]\n\"lattice.horizon_factor\" = [2, 3]\n", {"solver.steps=7", "material.type=bb_isotropic"});
+  const Study st =
+      load(kHead + "[sweep]\n\"lattice.horizon_factor\" = [2, 3]\n", {"solver.steps=7", "material.type=bb_isotropic"});
   ASSERT_EQ(st.cases.size(), 2u);
   for (const auto& c : st.cases) {
     EXPECT_EQ(setting(c, "solver.steps"), "7");
@@ -293,10 +294,13 @@ values = [[1, 2], [3]]
 )";
   const std::string a = all(errors(text));
   EXPECT_CONTAINS(a, at(text, "\"sweep\"") + ": key 'study.mode': 'sweep' is not a mode (one of: run, compare)");
-  EXPECT_CONTAINS(a, at(text, "\"lattice.spacing\"") +
-                         ": key 'sweep.lattice.spacing': expected a non-empty array of the values to sweep, not a real number");
+  EXPECT_CONTAINS(
+      a, at(text, "\"lattice.spacing\"") +
+             ": key 'sweep.lattice.spacing': expected a non-empty array of the values to sweep, not a real number");
   EXPECT_CONTAINS(a, at(text, "\"lattice.horizon_factor\"") + ": key 'sweep.lattice.horizon_factor'");
-  EXPECT_CONTAINS(a, at(text, "\"a.c\"") + ": [[zip]] entry 1: linked keys need the same number of values, but 'a.c' has 2 and 'a.b' has 3");
+  EXPECT_CONTAINS(a,
+                  at(text, "\"a.c\"") +
+                      ": [[zip]] entry 1: linked keys need the same number of values, but 'a.c' has 2 and 'a.b' has 3");
   EXPECT_CONTAINS(a, at(text, "[3]") + ": key 'zip.values': expected a tuple of 2 values");
 }
 

@@ -62,8 +62,9 @@ struct Fixture {
       r.status = i == 3 ? "failed" : "completed";
       if (i == 3) r.message = "bad, \"very\" bad";
       if (i != 3) {
-        r.metrics = {{"wall_seconds", "0.5"}, {"points", "200"}, {"field_rel_l2", "0.0123"},
-                     {"probe.mid.ux_rel_l2", "0.01"}, {"probe.mid.uy_rel_l2", "0.02"}, {"iterations", "40"}};
+        r.metrics = {{"wall_seconds", "0.5"},         {"points", "200"},
+                     {"field_rel_l2", "0.0123"},      {"probe.mid.ux_rel_l2", "0.01"},
+                     {"probe.mid.uy_rel_l2", "0.02"}, {"iterations", "40"}};
         r.probes = {"mid"};
       }
       results.push_back(r);
@@ -74,11 +75,11 @@ struct Fixture {
 TEST(StudyResults, TableHasTheKeysTheMetricsAndTheBaseValues) {
   Fixture f;
   const ResultTable t = results_table(f.study, f.results, {{"material.type", "\"osb_cubic\""}});
-  EXPECT_EQ(t.columns, (std::vector<std::string>{"case", "name", "lattice.spacing", "material.type", "status",
-                                                 "wall_seconds", "points", "bonds", "iterations", "converged",
-                                                 "residual", "field_rel_l2", "max_abs_error", "probe.mid.ux_rel_l2",
-                                                 "probe.mid.uy_rel_l2", "reference_wall_seconds", "dofs", "folder",
-                                                 "message"}));
+  EXPECT_EQ(t.columns,
+            (std::vector<std::string>{"case", "name", "lattice.spacing", "material.type", "status", "wall_seconds",
+                                      "points", "bonds", "iterations", "converged", "residual", "field_rel_l2",
+                                      "max_abs_error", "probe.mid.ux_rel_l2", "probe.mid.uy_rel_l2",
+                                      "reference_wall_seconds", "dofs", "folder", "message"}));
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(t.cell(0, "material.type"), "osb_cubic");  // the base scene's, without quotes
   EXPECT_EQ(t.cell(1, "material.type"), "bb_cubic");   // the case's own
@@ -234,8 +235,8 @@ TEST(StudyResults, ContactSheetPlacesEachPictureInItsCell) {
 // and sizes its own labels to the thumbnail.
 TEST(StudyResults, ContactSheetKeepsPictureTextLegible) {
   EXPECT_GE(sheet_cell_width(3, 1050), 0.6 * 1050 - 1);
-  EXPECT_EQ(sheet_cell_width(3, 200), 320);               // small pictures: the floor
-  EXPECT_LE(6 * sheet_cell_width(6, 1050), 3600);         // wide studies stay on one screen
+  EXPECT_EQ(sheet_cell_width(3, 200), 320);        // small pictures: the floor
+  EXPECT_LE(6 * sheet_cell_width(6, 1050), 3600);  // wide studies stay on one screen
   EXPECT_GT(sheet_label_size(630), sheet_label_size(320));
 
   ScratchDir dir("study-sheet-legible");

@@ -11,8 +11,8 @@ namespace {
 
 ResultTable table(const std::vector<std::vector<std::string>>& rows) {
   ResultTable t;
-  t.columns = {"case", "name", "status", "wall_seconds", "wall_seconds_min", "wall_seconds_max", "field_rel_l2",
-               "max_abs_error"};
+  t.columns = {"case",         "name",         "status", "wall_seconds", "wall_seconds_min", "wall_seconds_max",
+               "field_rel_l2", "max_abs_error"};
   t.rows = rows;
   return t;
 }
@@ -37,9 +37,10 @@ TEST(StudyTiming, OverlappingShortRunsAreNotCalledFaster) {
 }
 
 TEST(StudyTiming, IdenticalResultsAreNamed) {
-  const auto notes = identical_result_notes(table({{"1", "osb", "completed", "1", "1", "1", "0.0512", "3.1e-9"},
-                                                   {"2", "bb", "completed", "1", "1", "1", "0.0512000000000001", "3.1e-9"},
-                                                   {"3", "cubic", "completed", "1", "1", "1", "0.0513", "3.1e-9"}}));
+  const auto notes =
+      identical_result_notes(table({{"1", "osb", "completed", "1", "1", "1", "0.0512", "3.1e-9"},
+                                    {"2", "bb", "completed", "1", "1", "1", "0.0512000000000001", "3.1e-9"},
+                                    {"3", "cubic", "completed", "1", "1", "1", "0.0513", "3.1e-9"}}));
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes[0].find("cases 1 (osb) and 2 (bb) give identical results"), std::string::npos) << notes[0];
 }

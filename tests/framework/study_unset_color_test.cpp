@@ -32,8 +32,9 @@ class StudyUnsetColor : public ::testing::Test {
 const std::string kHead = "[study]\nscene = \"tiny.toml\"\n";
 
 TEST_F(StudyUnsetColor, ACaseUnsetsKeysOfTheScene) {
-  const Study st = load(kHead + "[[case]]\nname = \"by_time\"\nunset = [\"solver.steps\"]\n\"solver.end_time\" = 1e-6\n"
-                                "[[case]]\nname = \"by_steps\"\n\"solver.steps\" = 5\n");
+  const Study st = load(kHead +
+                        "[[case]]\nname = \"by_time\"\nunset = [\"solver.steps\"]\n\"solver.end_time\" = 1e-6\n"
+                        "[[case]]\nname = \"by_steps\"\n\"solver.steps\" = 5\n");
   ASSERT_EQ(st.cases.size(), 2u);
   const auto o = st.cases[0].overrides();
   EXPECT_NE(std::find(o.begin(), o.end(), unset_override("solver.steps")), o.end());
@@ -48,7 +49,8 @@ TEST_F(StudyUnsetColor, ACaseUnsetsKeysOfTheScene) {
 }
 
 TEST_F(StudyUnsetColor, ColorByDefaultsToTheFirstVariedKeyAndMustBeVaried) {
-  const std::string sweep = "[sweep]\n\"lattice.horizon_factor\" = [3.0, 4.0]\n\"material.youngs_modulus\" = [1e11, 2e11]\n";
+  const std::string sweep =
+      "[sweep]\n\"lattice.horizon_factor\" = [3.0, 4.0]\n\"material.youngs_modulus\" = [1e11, 2e11]\n";
   EXPECT_EQ(load(kHead + sweep).color_by, "lattice.horizon_factor");
   EXPECT_EQ(load(kHead + "color_by = \"material.youngs_modulus\"\n" + sweep).color_by, "material.youngs_modulus");
   const std::string text = kHead + "color_by = \"material.type\"\n" + sweep;

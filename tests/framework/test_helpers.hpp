@@ -10,12 +10,10 @@
 #include "support/test_support.hpp"
 
 // EXPECT_CONTAINS(text, part): `part` occurs in `text` (both printed if not).
-#define EXPECT_CONTAINS(text, part)                                                          \
-  EXPECT_NE(std::string(text).find(part), std::string::npos)                                 \
-      << "expected to find: " << (part) << "\nin: " << (text)
-#define EXPECT_NOT_CONTAINS(text, part)                                                      \
-  EXPECT_EQ(std::string(text).find(part), std::string::npos)                                 \
-      << "expected not to find: " << (part) << "\nin: " << (text)
+#define EXPECT_CONTAINS(text, part) \
+  EXPECT_NE(std::string(text).find(part), std::string::npos) << "expected to find: " << (part) << "\nin: " << (text)
+#define EXPECT_NOT_CONTAINS(text, part) \
+  EXPECT_EQ(std::string(text).find(part), std::string::npos) << "expected not to find: " << (part) << "\nin: " << (text)
 
 namespace pdsim::test {
 

@@ -63,12 +63,14 @@ TEST(Unset, AKeyThatIsNotThereIsAnErrorAtTheUnset) {
 TEST(Unset, CommandLine) {
   ScratchDir dir("unset_cli");
   write_text(dir / "s.toml", tiny_scene());
-  const auto ok = run_pdsim({"check", (dir / "s.toml").string(), "--unset", "solver.steps", "--set", "solver.end_time=1e-6"});
+  const auto ok =
+      run_pdsim({"check", (dir / "s.toml").string(), "--unset", "solver.steps", "--set", "solver.end_time=1e-6"});
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_NE(ok.output.find("end_time = "), std::string::npos) << ok.output;
   const auto bad = run_pdsim({"check", (dir / "s.toml").string(), "--unset", "material.C11"});
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_NE(bad.output.find("--unset material.C11: the scene has no key 'material.C11'"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("--unset material.C11: the scene has no key 'material.C11'"), std::string::npos)
+      << bad.output;
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ const std::string kFe = "C11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 
 const std::string kSi = "C11 = 165.6e9\nC12 = 63.9e9\nC44 = 79.5e9\ndensity = 2330.0\nfracture_toughness = 2.0e6\n";
 
 // A square plate of n x n points, spacing dx, horizon m dx, thickness h.
-std::string plate(const std::string& type, const std::string& crystal, double gamma_deg, double dx, double m,
-                  double h, int n = 44, const std::string& extra = "") {
+std::string plate(const std::string& type, const std::string& crystal, double gamma_deg, double dx, double m, double h,
+                  int n = 44, const std::string& extra = "") {
   const std::string L = format_real(n * dx);
   return "[scene]\nplane = \"stress\"\nthickness = " + format_real(h) + "\n[lattice]\nspacing = " + format_real(dx) +
          "\nhorizon_factor = " + format_real(m) + "\n[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [" + L +
@@ -43,7 +43,9 @@ std::vector<Strain> random_strains(int n, double scale, unsigned seed) {
 
 const double kGammas[] = {0, 10, 22.5, 30, 45, 60, 67.5, 80};
 
-double state_a(const Material& m) { return dynamic_cast<const StateBasedMaterial&>(m).a(); }
+double state_a(const Material& m) {
+  return dynamic_cast<const StateBasedMaterial&>(m).a();
+}
 
 // The key property (theory.md §3.2): for any homogeneous strain and any gamma the
 // model's continuum energy density is 1/2 eps . R(gamma) . eps, shear-normal
@@ -56,8 +58,8 @@ TEST(OsbCubic, ContinuumEnergyEqualsRotatedStiffnessForAnyOrientation) {
       EXPECT_NE(R.R16, 0.0);  // shear-normal coupling off the symmetry axes
     }
     for (const auto& e : random_strains(10, 1e-3, 7)) {
-      const double w = continuum_pd_energy(*m->material, e, m->context.thickness, m->context.horizon,
-                                           state_a(*m->material));
+      const double w =
+          continuum_pd_energy(*m->material, e, m->context.thickness, m->context.horizon, state_a(*m->material));
       EXPECT_NEAR(w / continuum_energy(R, e), 1.0, 1e-10) << "gamma " << g;
     }
   }
@@ -68,7 +70,8 @@ TEST(OsbCubic, ContinuumEnergyEqualsRotatedStiffnessForAnyOrientation) {
 TEST(OsbCubic, ShearNormalCouplingHasTheSignOfEquation13) {
   auto m = model_from_text(plate("osb_cubic", kFe, 30.0, 1e-4, 3.0, 1e-4, 12));
   const Strain e{1e-3, 0.0, 1e-3};
-  const double w = continuum_pd_energy(*m->material, e, m->context.thickness, m->context.horizon, state_a(*m->material));
+  const double w =
+      continuum_pd_energy(*m->material, e, m->context.thickness, m->context.horizon, state_a(*m->material));
   const ReducedStiffness q = cubic_stiffness(231.4e9, 134.7e9, 116.4e9, Plane::Stress);
   const double mu = q.Q11 - q.Q12 - 2 * q.Q66;
   const double R16 = mu * std::sin(4 * 30 * kDeg) / 4;  // theory.md §2, + sign
@@ -191,8 +194,8 @@ TEST(OsbCubic, IsotropicLimitReproducesOsbIsotropic) {
   const double C11 = 200e9, C12 = 80e9, C44 = 0.5 * (C11 - C12);
   const ReducedStiffness q = cubic_stiffness(C11, C12, C44, Plane::Stress);
   const double nu = q.Q12 / q.Q11, E = q.Q11 * (1 - nu * nu);
-  const std::string cubic = "C11 = " + std::to_string(C11) + "\nC12 = " + std::to_string(C12) + "\nC44 = " +
-                            std::to_string(C44) + "\ndensity = 7800.0\n";
+  const std::string cubic = "C11 = " + std::to_string(C11) + "\nC12 = " + std::to_string(C12) +
+                            "\nC44 = " + std::to_string(C44) + "\ndensity = 7800.0\n";
   char iso[256];
   std::snprintf(iso, sizeof(iso), "youngs_modulus = %.17g\npoisson_ratio = %.17g\ndensity = 7800.0\n", E, nu);
   for (double g : {0.0, 30.0}) {
@@ -206,7 +209,9 @@ TEST(OsbCubic, IsotropicLimitReproducesOsbIsotropic) {
 // theory.md §12's test vectors (plane stress).
 TEST(OsbCubic, TestVectorsOfTheorySection12) {
   const double ones[2] = {1, 1};
-  auto b_of = [&](const Material& m, double psi) { return m.bond_constant(psi, 0.0 /* osb_cubic: no length dependence */, 0, 0, ones); };
+  auto b_of = [&](const Material& m, double psi) {
+    return m.bond_constant(psi, 0.0 /* osb_cubic: no length dependence */, 0, 0, ones);
+  };
   {  // alpha-Fe, h = 0.1 um, delta = 0.6 um
     auto m = model_from_text(plate("osb_cubic", kFe, 0.0, 1e-7, 6.0, 1e-7, 14));
     const auto& mat = *m->material;
@@ -324,7 +329,8 @@ TEST(BbCubic, FittedLoadingsAreExact) {
     }
     w *= 2 * std::numbers::pi / kPoints * h * std::pow(delta, 3) / 12.0;
     for (int o = 0; o < st.size(); ++o) {
-      const double c2 = m->material->bond_constant(st.phi[o], st.length[o], 0, 0, ones) - m->material->bond_constant(st.phi[o], st.length[o], 0, 0, t1);
+      const double c2 = m->material->bond_constant(st.phi[o], st.length[o], 0, 0, ones) -
+                        m->material->bond_constant(st.phi[o], st.length[o], 0, 0, t1);
       const double s = e.e11 * st.nx[o] * st.nx[o] + e.e22 * st.ny[o] * st.ny[o];
       w += 0.25 * c2 * st.weight[o] * s * s * st.length[o];
     }

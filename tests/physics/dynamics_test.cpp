@@ -20,11 +20,14 @@ std::string pulled_plate(int nx, int ny, const std::string& solver, const std::s
          format_real(nx * 1e-3) + ", " + format_real(ny * 1e-3) + "]\n[material]\n" + kSteel +
          "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-1.0, 0.0]\n"
          "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\nvelocity = [1.0, 0.0]\n"
-         "[solver]\ntype = \"velocity_verlet\"\n" + solver + "[output]\nframes = false\nenergy_every = 5\n" + extra;
+         "[solver]\ntype = \"velocity_verlet\"\n" +
+         solver + "[output]\nframes = false\nenergy_every = 5\n" + extra;
 }
 
 using RunResult = InProcessRun;
-RunResult run_scene(const std::string& text) { return run_in_process(text); }
+RunResult run_scene(const std::string& text) {
+  return run_in_process(text);
+}
 
 // |kinetic + strain - external work| <= 1 % of the external work throughout
 // a velocity-driven run (the work of the driven layers is taken through
@@ -98,7 +101,7 @@ TEST(Dynamics, TimeStepAboveTheStableStepIsRefused) {
   RunResult probe = run_scene(pulled_plate(20, 10, "steps = 1\n"));
   ASSERT_EQ(probe.code, 0);
   const double stable = probe.sim->summary().dt_stable;
-  EXPECT_NEAR(probe.sim->summary().dt / stable, 0.8, 1e-12);  // the default safety factor
+  EXPECT_NEAR(probe.sim->summary().dt / stable, 0.8, 1e-12);     // the default safety factor
   EXPECT_LT(probe.sim->summary().dt_stable_gershgorin, stable);  // the Gershgorin bound is the safe side
   try {
     run_scene(pulled_plate(20, 10, "steps = 1\ndt = " + format_real(1.5 * stable) + "\n"));
@@ -118,12 +121,12 @@ TEST(Dynamics, LanczosStepIsTheRealLimit) {
   const double stable = probe.sim->summary().dt_stable;
   RunResult ok = run_scene(pulled_plate(20, 10, "steps = 3000\ndt = " + format_real(0.95 * stable) + "\n"));
   EXPECT_EQ(ok.code, 0);
-  EXPECT_THROW(run_scene(pulled_plate(20, 10, "steps = 3000\nallow_unstable = true\ndt = " + format_real(1.1 * stable) + "\n")),
-               NumericalError);
+  EXPECT_THROW(
+      run_scene(pulled_plate(20, 10, "steps = 3000\nallow_unstable = true\ndt = " + format_real(1.1 * stable) + "\n")),
+      NumericalError);
 }
 
-const std::string kBrittle =
-    "[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.002\n";
+const std::string kBrittle = "[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.002\n";
 
 // Bonds never heal: after the pull is undone every broken bond stays broken.
 TEST(Dynamics, BrokenBondsStayBroken) {
@@ -197,7 +200,8 @@ TEST(Dynamics, BondBasedCriticalStretchReleasesGc) {
     auto m = model_from_text(text);
     const Stencil& st = m->bonds.stencil;
     const double ones[1] = {1.0};
-    const double c = m->material->bond_constant(0.0, m->context.horizon, 0, 0, ones), s0 = m->material->critical_stretch(0.0, 0, 0);
+    const double c = m->material->bond_constant(0.0, m->context.horizon, 0, 0, ones),
+                 s0 = m->material->critical_stretch(0.0, 0, 0);
     const double dx = m->grid.dx(), h = m->context.thickness, V = dx * dx * h;
     // Bonds of offset (di, dj), di > 0, cross a vertical line di times per row.
     double energy_per_row = 0.0;

@@ -25,7 +25,8 @@ std::string free_plate(const std::string& solver) {
   return "[scene]\nthickness = 1.0e-3\n[lattice]\nspacing = 1.0e-3\nhorizon_factor = 3.0\n"
          "[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.02, 0.01]\n"
          "[material]\ntype = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = 7800.0\n"
-         "[solver]\ntype = \"velocity_verlet\"\n" + solver + "[output]\nframes = false\n";
+         "[solver]\ntype = \"velocity_verlet\"\n" +
+         solver + "[output]\nframes = false\n";
 }
 
 struct StepRecord {
@@ -37,8 +38,10 @@ struct StepRecord {
 class FakeHost final : public IntegratorHost {
  public:
   explicit FakeHost(const std::string& solver)
-      : scene_(scene_from_text(free_plate(solver))), solver_(scene_.section("solver")),
-        model_(Model::build(scene_, plugins(), ModelNeeds{true})), stable_(estimate_stable_step(*model_)) {}
+      : scene_(scene_from_text(free_plate(solver))),
+        solver_(scene_.section("solver")),
+        model_(Model::build(scene_, plugins(), ModelNeeds{true})),
+        stable_(estimate_stable_step(*model_)) {}
 
   // The plugin, created as the registry creates it for pdsim run.
   std::shared_ptr<Integrator> integrator() const {

@@ -20,16 +20,19 @@ plane = "stress"
 thickness = 1.0e-3
 [lattice]
 spacing = 1.0e-3
-horizon_factor = )" + std::to_string(m) + R"(
+horizon_factor = )" +
+         std::to_string(m) + R"(
 [body]
 shape = "rectangle"
 min = [0.0, 0.0]
 max = [0.05, 0.05]
 [material]
-)" + material + R"(
+)" + material +
+         R"(
 density = 7800.0
 [corrections]
-surface = ")" + surface + R"("
+surface = ")" +
+         surface + R"("
 [solver]
 type = "velocity_verlet"
 steps = 0
@@ -43,7 +46,9 @@ struct Case {
   std::string name, material;
 };
 // What a failure message shows as GetParam(), instead of the bytes.
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class IsotropicPatch : public ::testing::TestWithParam<Case> {};
 
@@ -139,9 +144,18 @@ TEST_P(IsotropicPatch, EdgeFactorsRestoreUniaxialEnergy) {
   const Stencil& st = m->bonds.stencil;
   const auto terms = m->material->energy_terms();
   const std::vector<double> orientation{0.0};
-  const CorrectionInput in{m->grid, st, nullptr, orientation, terms, m->material->uses_dilatation(),
-                           m->material->dilatation_constant(), m->context.horizon, m->context.thickness,
-                           {}, nullptr, {}};
+  const CorrectionInput in{m->grid,
+                           st,
+                           nullptr,
+                           orientation,
+                           terms,
+                           m->material->uses_dilatation(),
+                           m->material->dilatation_constant(),
+                           m->context.horizon,
+                           m->context.thickness,
+                           {},
+                           nullptr,
+                           {}};
   const PointFactors f = m->surface_correction->compute(in);
   const Stiffness R = m->material->stiffness(0);
   const double delta = m->context.horizon, a = state_a(*m->material);
@@ -154,8 +168,8 @@ TEST_P(IsotropicPatch, EdgeFactorsRestoreUniaxialEnergy) {
       for (int o = 0; o < st.size(); ++o) {
         if (!m->grid.exists(k + st.lin[o])) continue;
         const double s = e.e11 * st.nx[o] * st.nx[o] + e.e22 * st.ny[o] * st.ny[o];
-        const double G = bond_correction(f.terms[0][0][k], f.terms[1][0][k], f.terms[0][0][k], f.terms[1][0][k],
-                                         st.nx[o], st.ny[o]);
+        const double G =
+            bond_correction(f.terms[0][0][k], f.terms[1][0][k], f.terms[0][0][k], f.terms[1][0][k], st.nx[o], st.ny[o]);
         bond += G * b * st.weight[o] * s * s * st.length[o];
         if (a != 0.0) {
           const double Gd = bond_correction(f.dilatation[0][k], f.dilatation[1][k], f.dilatation[0][k],

@@ -19,10 +19,14 @@ namespace {
 // and the grain-boundary segments are all exercised.
 std::string cracked_polycrystal(const std::string& material, const std::string& kernel = "stencil") {
   return "[scene]\nthickness = 1.0e-4\n"
-         "[lattice]\nspacing = 5.0e-5\nhorizon_factor = 3.0\nkernel = \"" + kernel + "\"\n"
+         "[lattice]\nspacing = 5.0e-5\nhorizon_factor = 3.0\nkernel = \"" +
+         kernel +
+         "\"\n"
          "[body]\nshape = \"rectangle\"\nmin = [-1.25e-3, -1.25e-3]\nmax = [1.25e-3, 1.25e-3]\n"
          "[[crack]]\nfrom = [0.0, 1.25e-3]\nto = [0.0, 0.75e-3]\n"
-         "[material]\ntype = \"" + material + "\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\n"
+         "[material]\ntype = \"" +
+         material +
+         "\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\n"
          "density = 7870.0\nfracture_toughness = 58.4e6\n"
          "[microstructure]\ntype = \"voronoi_sobol\"\ngrains = 12\nseed = 3\n"
          "orientation_range_deg = [-45.0, 45.0]\ngrain_boundary_coefficient = 0.5\n"

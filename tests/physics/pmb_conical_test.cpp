@@ -29,11 +29,16 @@ const Registry& registry_with_conical() {
 }
 
 std::string plate(const std::string& plane, double horizon_factor, const std::string& surface) {
-  return "[scene]\nplane = \"" + plane + "\"\nthickness = 1.0e-3\n"
-         "[lattice]\nspacing = 1.0e-3\nhorizon_factor = " + std::to_string(horizon_factor) + "\n"
+  return "[scene]\nplane = \"" + plane +
+         "\"\nthickness = 1.0e-3\n"
+         "[lattice]\nspacing = 1.0e-3\nhorizon_factor = " +
+         std::to_string(horizon_factor) +
+         "\n"
          "[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.05, 0.05]\n"
          "[material]\ntype = \"pmb_conical\"\nyoungs_modulus = 70e9\ndensity = 2700.0\n"
-         "[corrections]\nsurface = \"" + surface + "\"\n"
+         "[corrections]\nsurface = \"" +
+         surface +
+         "\"\n"
          "[solver]\ntype = \"velocity_verlet\"\nsteps = 0\n";
 }
 

@@ -42,13 +42,15 @@ plane = "stress"
 thickness = 1.0e-3
 [lattice]
 spacing = 1.0e-3
-horizon_factor = )" + format_real(m) + R"(
+horizon_factor = )" +
+         format_real(m) + R"(
 [body]
 shape = "rectangle"
 min = [0.0, 0.0]
 max = [0.12, 0.06]
 [material]
-)" + material + R"(
+)" + material +
+         R"(
 [[boundary]]
 name = "left_roller"
 type = "fixed"
@@ -67,7 +69,8 @@ type = "traction"
 side = "right"
 traction = [50.0e6, 0.0]
 [solver]
-)" + solver + R"(
+)" + solver +
+         R"(
 [output]
 frames = false
 )";
@@ -110,7 +113,8 @@ inline FieldError rollers_error(Model& m, double P) {
   return {worst / umax, std::sqrt(num / den), away / umax};
 }
 
-inline const std::string kOsbSteel = "type = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = 7800.0";
+inline const std::string kOsbSteel =
+    "type = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = 7800.0";
 inline const std::string kBbSteel = "type = \"bb_isotropic\"\nyoungs_modulus = 200e9\ndensity = 7800.0";
 inline const std::string kFe0 =
     "type = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\norientation_deg = 0.0";

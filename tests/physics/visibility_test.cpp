@@ -21,7 +21,8 @@ std::string slotted(const std::string& kernel, const std::string& extra = "") {
   return "[scene]\nthickness = 1.0e-3\n[lattice]\nspacing = 2.0e-4\nhorizon_factor = 3.0\nkernel = \"" + kernel +
          "\"\n[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [4.0e-3, 4.0e-3]\n"
          "[[body.cutout]]\nname = \"slot\"\nshape = \"rectangle\"\nmin = [-1.0e-4, 1.8e-3]\nmax = [4.1e-3, 2.2e-3]\n"
-         "[material]\ntype = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\nfracture_toughness = 50.0e6\n" +
+         "[material]\ntype = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\nfracture_toughness = "
+         "50.0e6\n" +
          extra +
          "[[boundary]]\nname = \"pull\"\ntype = \"velocity\"\nside = \"top\"\nvelocity = [0.0, 1.0]\n"
          "[solver]\ntype = \"velocity_verlet\"\nsteps = 200\n[output]\nframes = false\npicture = false\n";
@@ -82,11 +83,12 @@ TEST(Visibility, TheHalvesOfASlottedPlateAreApart) {
 // A non-convex outline: a U of two prongs 0.4 mm apart (the gap is outside
 // the polygon), at delta = 0.6 mm.  No bond jumps the gap.
 TEST(Visibility, NoBondJumpsTheGapOfANonConvexOutline) {
-  const std::string text = edited(slotted("neighbour_list"),
-                                  "shape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [4.0e-3, 4.0e-3]\n[[body.cutout]]\n"
-                                  "name = \"slot\"\nshape = \"rectangle\"\nmin = [-1.0e-4, 1.8e-3]\nmax = [4.1e-3, 2.2e-3]\n",
-                                  "shape = \"polygon\"\nvertices = [[0.0, 0.0], [4.0e-3, 0.0], [4.0e-3, 1.8e-3], "
-                                  "[1.0e-3, 1.8e-3], [1.0e-3, 2.2e-3], [4.0e-3, 2.2e-3], [4.0e-3, 4.0e-3], [0.0, 4.0e-3]]\n");
+  const std::string text =
+      edited(slotted("neighbour_list"),
+             "shape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [4.0e-3, 4.0e-3]\n[[body.cutout]]\n"
+             "name = \"slot\"\nshape = \"rectangle\"\nmin = [-1.0e-4, 1.8e-3]\nmax = [4.1e-3, 2.2e-3]\n",
+             "shape = \"polygon\"\nvertices = [[0.0, 0.0], [4.0e-3, 0.0], [4.0e-3, 1.8e-3], "
+             "[1.0e-3, 1.8e-3], [1.0e-3, 2.2e-3], [4.0e-3, 2.2e-3], [4.0e-3, 4.0e-3], [0.0, 4.0e-3]]\n");
   const auto m = model_from_text(text, true);
   const NeighbourList& l = m->bonds.list;
   std::size_t across = 0;

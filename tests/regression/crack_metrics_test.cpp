@@ -74,13 +74,13 @@ const Vec2 kSqRoot{-1.25e-3 + kSide, 0.0};
 
 Ran run_square(long steps) {
   static const std::string text = read_text(source_path("share/scenes/paper/s51_si_notch.toml"));
-  return run_text(text, {"lattice.spacing=1.0e-4", "lattice.horizon_factor=3.0", "body.min=[-1.25e-3, -3.75e-3]",
-                         "body.max=[1.25e-3, 3.75e-3]", "body.cutout.notch.shape=square",
-                         "body.cutout.notch.center=[-1.25e-3, 0.0]", "body.cutout.notch.size=0.6e-3",
-                         "material.orientation_deg=0.0", "boundary.top.velocity=[0.0, 1.0]",
-                         "boundary.bottom.velocity=[0.0, -1.0]", "solver.dt=1.6e-8",
-                         "solver.steps=" + std::to_string(steps), "output.frames=false", "output.picture=false",
-                         "output.energy_every=1"});
+  return run_text(
+      text,
+      {"lattice.spacing=1.0e-4", "lattice.horizon_factor=3.0", "body.min=[-1.25e-3, -3.75e-3]",
+       "body.max=[1.25e-3, 3.75e-3]", "body.cutout.notch.shape=square", "body.cutout.notch.center=[-1.25e-3, 0.0]",
+       "body.cutout.notch.size=0.6e-3", "material.orientation_deg=0.0", "boundary.top.velocity=[0.0, 1.0]",
+       "boundary.bottom.velocity=[0.0, -1.0]", "solver.dt=1.6e-8", "solver.steps=" + std::to_string(steps),
+       "output.frames=false", "output.picture=false", "output.energy_every=1"});
 }
 
 // The crack starts at the corners, not at the root, and the tracker's
@@ -110,7 +110,8 @@ TEST(CrackMetrics, CrackFromASquareNotchCornerHasLengthFromItsFirstStep) {
   ASSERT_FALSE(fresh.empty());
   for (const Vec2& p : fresh) {
     const double to_corner = std::min(norm(p - Vec2{kSqRoot.x, 0.5 * kSide}), norm(p - Vec2{kSqRoot.x, -0.5 * kSide}));
-    EXPECT_LE(to_corner, kSqHorizon + 2.0 * kSqDx) << "a crack started at (" << p.x << ", " << p.y << "), not at a corner";
+    EXPECT_LE(to_corner, kSqHorizon + 2.0 * kSqDx)
+        << "a crack started at (" << p.x << ", " << p.y << "), not at a corner";
     EXPECT_LT(to_corner, norm(p - root)) << "nearer the root than a corner";
   }
   // Length from the first step on: > 0 and about the corner's distance.
@@ -202,7 +203,8 @@ TEST(CrackMetrics, PreCrackedPlateInitiatesAtTheTipNotTheMouth) {
   for (const Vec2& p : fresh) {
     const double to_tip = std::hypot(p.x, p.y - kTipY);
     EXPECT_LE(p.y, kTipY) << "a crack started beside the pre-crack at (" << p.x << ", " << p.y << ")";
-    EXPECT_LE(to_tip, kPlateHorizon + 2.0 * dx) << "a crack started away from the tip at (" << p.x << ", " << p.y << ")";
+    EXPECT_LE(to_tip, kPlateHorizon + 2.0 * dx)
+        << "a crack started away from the tip at (" << p.x << ", " << p.y << ")";
     EXPECT_GT(kMouthY - p.y, 0.5 * (kMouthY - kTipY)) << "a crack started at the mouth";
   }
   // The new crack is one process zone long, under a horizon (the

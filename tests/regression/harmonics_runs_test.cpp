@@ -18,8 +18,9 @@ namespace {
 const std::string kCuNotch = "share/scenes/examples/cu_notch.toml";
 
 // The example at dx = 100 um, m = 3 (50 x 150 points), 24 ns steps for 18 us.
-const std::vector<std::string> kCoarse = {"lattice.spacing=1.0e-4", "lattice.horizon_factor=3.0", "solver.dt=2.4e-8",
-                                          "solver.steps=750",       "output.frames=false",        "output.picture=false"};
+const std::vector<std::string> kCoarse = {"lattice.spacing=1.0e-4", "lattice.horizon_factor=3.0",
+                                          "solver.dt=2.4e-8",       "solver.steps=750",
+                                          "output.frames=false",    "output.picture=false"};
 
 // The scene's no-fail strips are two horizons wide at its own lattice
 // (delta = 0.15 mm); at the coarse one (delta = 0.3 mm) they are widened to

@@ -36,9 +36,12 @@ const std::string& s43_text() {
 }
 
 std::vector<std::string> coarse(long steps, const std::vector<std::string>& more) {
-  std::vector<std::string> o{"lattice.spacing=1.25e-4",  "lattice.horizon_factor=3.0",
-                             "microstructure.grains=16", "solver.dt=1.0e-8",
-                             "solver.steps=" + std::to_string(steps), "output.frames=false",
+  std::vector<std::string> o{"lattice.spacing=1.25e-4",
+                             "lattice.horizon_factor=3.0",
+                             "microstructure.grains=16",
+                             "solver.dt=1.0e-8",
+                             "solver.steps=" + std::to_string(steps),
+                             "output.frames=false",
                              "output.picture=false"};
   o.insert(o.end(), more.begin(), more.end());
   return o;

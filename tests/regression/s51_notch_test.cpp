@@ -26,8 +26,8 @@ namespace pdsim::test {
 namespace {
 
 constexpr double kDx = 1.0e-4;
-constexpr double kHorizon = 3.0 * kDx;   // delta = m dx, m = 3
-constexpr double kDt = 1.6e-8;            // 0.78 of the stable step (20.5 ns)
+constexpr double kHorizon = 3.0 * kDx;        // delta = m dx, m = 3
+constexpr double kDt = 1.6e-8;                // 0.78 of the stable step (20.5 ns)
 constexpr double kRootX = -1.25e-3 + 0.5e-3;  // deepest point of the notch
 constexpr double kRightEdge = 1.25e-3;
 
@@ -68,7 +68,9 @@ const Finished& full_run_0deg() {
   return f;
 }
 
-bool material(const Model& m, std::ptrdiff_t c) { return m.grid.kind(c) == PointKind::Material; }
+bool material(const Model& m, std::ptrdiff_t c) {
+  return m.grid.kind(c) == PointKind::Material;
+}
 
 // Every bond broken by the time the crack initiates lies within two
 // horizons of the notch root.  A point's damage is non-zero as soon as one
@@ -124,7 +126,7 @@ TEST(S51Notch, CrackPathStaysInABandAboutTheNotchAxis) {
   const double dx = m.grid.dx();
   ASSERT_DOUBLE_EQ(dx, kDx);
   const auto phi = m.damage_index();
-  const double threshold = 0.4;  // theory.md §10: cracked at damage >= 0.4
+  const double threshold = 0.4;                          // theory.md §10: cracked at damage >= 0.4
   const double slope = std::tan(std::acos(-1.0) / 6.0);  // tan 30 deg
   int cracked = 0, outside = 0;
   double reach = -1e9, worst = -1e9;

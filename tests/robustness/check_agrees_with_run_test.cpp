@@ -27,7 +27,8 @@ std::vector<Case> cases() {
        t + "\n[[body.cutout]]\nname = \"all\"\nshape = \"rectangle\"\nmin = [-0.01, -0.01]\nmax = [0.03, 0.02]\n",
        "[[body.cutout]]", "the cut-outs remove every lattice point of the body"},
       {"a boundary region between lattice points",
-       t + "\n[[boundary]]\nname = \"dot\"\ntype = \"fixed\"\nregion = { min = [0.0101, 0.0041], max = [0.0104, 0.0044] }\n",
+       t + "\n[[boundary]]\nname = \"dot\"\ntype = \"fixed\"\nregion = { min = [0.0101, 0.0041], max = [0.0104, "
+           "0.0044] }\n",
        "{ min = [0.0101", "boundary 'dot' selects no points"},
       {"a spacing larger than the body", edited(t, "spacing = 1.0e-3", "spacing = 1"), "1\nhorizon_factor",
        "the body holds no lattice point"},
@@ -56,10 +57,11 @@ TEST(CheckAgreesWithRun, WhatRunRefusesCheckRefusesWithTheSameMessage) {
 }
 
 TEST(CheckAgreesWithRun, ARegionOnLatticePointsAndAPartialCutoutPass) {
-  const std::string ok = tiny_scene() +
-                         "\n[[boundary]]\nname = \"dot\"\ntype = \"fixed\"\n"
-                         "region = { min = [0.0104, 0.0044], max = [0.0106, 0.0046] }\n"
-                         "[[body.cutout]]\nname = \"hole\"\nshape = \"circle\"\ncenter = [0.005, 0.005]\nsize = 0.002\n";
+  const std::string ok =
+      tiny_scene() +
+      "\n[[boundary]]\nname = \"dot\"\ntype = \"fixed\"\n"
+      "region = { min = [0.0104, 0.0044], max = [0.0106, 0.0046] }\n"
+      "[[body.cutout]]\nname = \"hole\"\nshape = \"circle\"\ncenter = [0.005, 0.005]\nsize = 0.002\n";
   EXPECT_NO_THROW(scene_from_text(ok));
 }
 

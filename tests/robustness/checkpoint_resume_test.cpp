@@ -33,7 +33,9 @@ std::vector<fs::path> checkpoints(const fs::path& out) {
   return all;
 }
 
-long step_of_checkpoint(const fs::path& p) { return std::stol(p.stem().string().substr(5)); }
+long step_of_checkpoint(const fs::path& p) {
+  return std::stol(p.stem().string().substr(5));
+}
 
 // After a SIGKILL: every file that does not end in ".<pid>.partial" is
 // complete, and the .pvd lists only complete frames.

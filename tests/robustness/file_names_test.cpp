@@ -16,8 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kBadNames[] = {"../../evil_probe", "/abs/name", "", "..", ".hidden", "a/b", "a\\\\b",
-                                 "-rf", "x..y", "tab\\there", "sp ace"};
+const char* const kBadNames[] = {"../../evil_probe", "/abs/name", "",     "..",         ".hidden", "a/b",
+                                 "a\\\\b",           "-rf",       "x..y", "tab\\there", "sp ace"};
 
 TEST(FileNames, TheRuleAcceptsPlainNamesAndRefusesPathsAndOddCharacters) {
   for (const char* ok : {"pull", "TRIG1.5", "m_gbc0.5", "centre_y0", "a-b+c=d", "A"}) {
@@ -102,8 +102,9 @@ TEST_F(StudyNames, CasePlotAndSheetNamesThatArePathsAreRefused) {
   const std::string head = "[study]\nscene = \"tiny.toml\"\n";
   const std::string c = head + "[[case]]\nname = \"../../escape\"\n\"solver.steps\" = 10\n";
   EXPECT_CONTAINS(refused(c), at(c, "\"../../escape\"") + ": key 'case.name'");
-  const std::string p = head + "[[case]]\nname = \"a\"\n\"solver.steps\" = 10\n[[plot]]\nname = \"/tmp/plot\"\n"
-                               "x = \"points\"\ny = \"wall_seconds\"\n";
+  const std::string p = head +
+                        "[[case]]\nname = \"a\"\n\"solver.steps\" = 10\n[[plot]]\nname = \"/tmp/plot\"\n"
+                        "x = \"points\"\ny = \"wall_seconds\"\n";
   EXPECT_CONTAINS(refused(p), at(p, "\"/tmp/plot\"") + ": key 'plot.name'");
   const std::string s = head + "[sheet]\nimage = \"../../../etc/passwd\"\n";
   EXPECT_CONTAINS(refused(s), at(s, "\"../../../etc/passwd\"") + ": key 'sheet.image'");

@@ -41,8 +41,9 @@ TEST(GeometryWarnings, ASelfCrossingPolygonIsRefused) {
   EXPECT_EQ(polygon_crossing({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), (std::pair<int, int>{-1, -1}));
   EXPECT_EQ(polygon_crossing({{0, 0}, {1, 0}, {2, 1}, {1, 2}, {1, 0.5}, {0, 1}}), (std::pair<int, int>{-1, -1}));
   EXPECT_EQ(polygon_crossing({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), (std::pair<int, int>{0, 2}));  // a bow tie
-  const std::string text = edited(tiny_scene(), "shape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.02, 0.01]",
-                                  "shape = \"polygon\"\nvertices = [[0.0, 0.0], [0.02, 0.01], [0.02, 0.0], [0.0, 0.01]]");
+  const std::string text =
+      edited(tiny_scene(), "shape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [0.02, 0.01]",
+             "shape = \"polygon\"\nvertices = [[0.0, 0.0], [0.02, 0.01], [0.02, 0.0], [0.0, 0.01]]");
   const std::string msg = input_error_of([&] { scene_from_text(text); });
   EXPECT_CONTAINS(msg, position_of(text, "[[0.0, 0.0]") + ": key 'body.vertices': the polygon crosses itself");
 }

@@ -19,10 +19,12 @@
 namespace pdsim::test {
 namespace {
 
-const std::string kFe = "type = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\n"
-                        "fracture_toughness = 58.4e6\n";
-const std::string kSteel = "type = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"
-                           "fracture_toughness = 50.0e6\n";
+const std::string kFe =
+    "type = \"osb_cubic\"\nC11 = 231.4e9\nC12 = 134.7e9\nC44 = 116.4e9\ndensity = 7870.0\n"
+    "fracture_toughness = 58.4e6\n";
+const std::string kSteel =
+    "type = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"
+    "fracture_toughness = 50.0e6\n";
 
 // A rectangle of nx x ny cells of spacing dx, with the given tables.
 std::string rectangle(int nx, int ny, double dx, double m, const std::string& material, const std::string& rest) {
@@ -127,8 +129,8 @@ TEST(HardCases, NinetyFivePercentOfTheStableStepFor20000Steps) {
   const double stable = run(bar).sim->summary().dt_stable;
   ASSERT_GT(stable, 0.0);
   const double dt = 0.95 * stable;
-  Ran r = run(bar, {"solver.steps=20000", "solver.dt=" + format_real(dt),
-                    "boundary.pull.ramp_time=" + format_real(2000 * dt)});
+  Ran r = run(
+      bar, {"solver.steps=20000", "solver.dt=" + format_real(dt), "boundary.pull.ramp_time=" + format_real(2000 * dt)});
   ASSERT_EQ(r.code, 0);
   const auto& rows = r.sim->energy_rows();
   ASSERT_GE(rows.size(), 2000u);
@@ -188,8 +190,8 @@ TEST(HardCases, HorizonFactorsOnePointFiveAndTen) {
     EXPECT_LT(uniform_strain_error(r.sim->model(), P), k.l2);
   }
   // The moment correction at m = 1.5: every point falls back, and the run says so.
-  Ran r = run(rectangle(60, 30, 1.0e-3, 1.5, iso,
-                        on_rollers(P) + "[solver]\ntype = \"cg_static\"\ntolerance = 1.0e-10\n"));
+  Ran r =
+      run(rectangle(60, 30, 1.0e-3, 1.5, iso, on_rollers(P) + "[solver]\ntype = \"cg_static\"\ntolerance = 1.0e-10\n"));
   EXPECT_EQ(r.sim->model().correction_fallback_points, r.sim->model().points.size());
   bool warned = false;
   for (const auto& w : r.sim->summary().warnings) warned = warned || w.find("fell back") != std::string::npos;
@@ -275,8 +277,9 @@ TEST(HardCases, GrainsSmallerThanAHorizonWarn) {
 // 2,000 points they cannot each hold a point, and the scene is refused at
 // the key, naming the file.
 TEST(HardCases, TenThousandGrains) {
-  const std::string micro = "[microstructure]\ntype = \"voronoi_sobol\"\ngrains = 10000\n"
-                            "[solver]\ntype = \"velocity_verlet\"\nsteps = 0\n";
+  const std::string micro =
+      "[microstructure]\ntype = \"voronoi_sobol\"\ngrains = 10000\n"
+      "[solver]\ntype = \"velocity_verlet\"\nsteps = 0\n";
   const OneThread one;
   auto m = model_from_text(rectangle(250, 200, 1.0e-4, 3.0, kFe, micro), true);
   double grains = 0.0;
@@ -307,14 +310,14 @@ TEST(HardCases, NotchTipWithinAHorizonOfTheOppositeEdge) {
   const double dx = 1.0e-3, P = 1.0e7;
   // 40 x 20 mm, m = 3 (delta = 3 mm); the notch rises from the bottom edge
   // to y = 18 mm, 8 mm wide (wider than two horizons: no bond spans it).
-  const std::string notch =
-      "[[body.cutout]]\nshape = \"rectangle\"\nmin = [0.016, -0.001]\nmax = [0.024, 0.018]\n";
+  const std::string notch = "[[body.cutout]]\nshape = \"rectangle\"\nmin = [0.016, -0.001]\nmax = [0.024, 0.018]\n";
   const std::string clamp_pull =
       "[[boundary]]\nname = \"clamp\"\ntype = \"fixed\"\nside = \"left\"\n"
       "[[boundary]]\nname = \"pull\"\ntype = \"traction\"\nside = \"right\"\ntraction = [" +
       format_real(P) + ", 0.0]\n[solver]\ntype = \"cg_static\"\ntolerance = 1.0e-10\n[output]\nframes = false\n";
-  const std::string iso = "type = \"osb_isotropic\"\nyoungs_modulus = 200.0e9\npoisson_ratio = 0.3\ndensity = 7800.0\n"
-                          "fracture_toughness = 50.0e6\n";
+  const std::string iso =
+      "type = \"osb_isotropic\"\nyoungs_modulus = 200.0e9\npoisson_ratio = 0.3\ndensity = 7800.0\n"
+      "fracture_toughness = 50.0e6\n";
   auto right_edge_ux = [](Model& m) {
     double x_right = -1e300, ux = 0.0;
     for (auto c : m.points) x_right = std::max(x_right, m.grid.position(c).x);
@@ -337,13 +340,12 @@ TEST(HardCases, NotchTipWithinAHorizonOfTheOppositeEdge) {
 
   // Dynamics with damage: the left and right edges pulled apart.
   Ran pulled = run(rectangle(40, 20, dx, 3.0, iso,
-                             notch +
-                                 "[damage]\ntype = \"critical_stretch\"\n"
-                                 "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\n"
-                                 "velocity = [-2.0, 0.0]\ncomponents = [\"x\"]\n"
-                                 "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\n"
-                                 "velocity = [2.0, 0.0]\ncomponents = [\"x\"]\n"
-                                 "[solver]\ntype = \"velocity_verlet\"\nsteps = 1500\n[output]\nframes = false\n"));
+                             notch + "[damage]\ntype = \"critical_stretch\"\n"
+                                     "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\n"
+                                     "velocity = [-2.0, 0.0]\ncomponents = [\"x\"]\n"
+                                     "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\n"
+                                     "velocity = [2.0, 0.0]\ncomponents = [\"x\"]\n"
+                                     "[solver]\ntype = \"velocity_verlet\"\nsteps = 1500\n[output]\nframes = false\n"));
   ASSERT_EQ(pulled.code, 0);
   Model& m = pulled.sim->model();
   const auto phi = m.damage_index();

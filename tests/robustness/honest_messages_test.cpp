@@ -22,8 +22,8 @@ std::string crystal(double C11, double C12, double C44, const std::string& extra
       "C11 = " + format_real(C11) + "\nC12 = " + format_real(C12) + "\nC44 = " + format_real(C44) + "\n";
   return "[scene]\nthickness = 1.0e-4\n[lattice]\nspacing = 1.0e-4\n"
          "[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [2.0e-3, 1.0e-3]\n"
-         "[material]\ntype = \"osb_cubic\"\n" + constants +
-         "density = 7870.0\nfracture_toughness = 58.4e6\n" + extra +
+         "[material]\ntype = \"osb_cubic\"\n" +
+         constants + "density = 7870.0\nfracture_toughness = 58.4e6\n" + extra +
          "[damage]\ntype = \"critical_stretch\"\n"
          "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-1.0, 0.0]\n"
          "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\nvelocity = [1.0, 0.0]\n"

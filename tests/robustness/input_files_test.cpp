@@ -4,8 +4,8 @@
 // (exit 2) naming the path.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sys/stat.h>
+#include <fstream>
 
 #include "framework/test_helpers.hpp"
 #include "pdsim/core/errors.hpp"

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <sys/wait.h>
+#include <cstdlib>
 
 #include "framework/test_helpers.hpp"
 #include "pdsim/run/interrupt.hpp"
@@ -39,7 +39,8 @@ Interrupted interrupt_dynamic(const fs::path& scene, const fs::path& out, int si
                               const fs::path& log) {
   Interrupted r;
   Child child(run_args(scene, out), log);
-  const bool started = wait_until(child, [&] { return has_frame(out, "plate", first_frame); }, 120.0);
+  const bool started = wait_until(
+      child, [&] { return has_frame(out, "plate", first_frame); }, 120.0);
   EXPECT_TRUE(started) << child.output();
   EXPECT_TRUE(child.running()) << "the run ended before the signal; make it longer\n" << child.output();
   child.signal(sig);
@@ -124,7 +125,9 @@ TEST(Interrupt, ADuplicateSignalAtOnceIsOneRequest) {
   const fs::path scene = dir / "plate.toml", out = dir / "out";
   write_text(scene, breaking_plate(kSanitized ? 50 : 80, kSanitized ? 25 : 40, steps));
   Child child(run_args(scene, out), dir / "twice.log");
-  ASSERT_TRUE(wait_until(child, [&] { return has_frame(out, "plate", steps / 6); }, 120.0)) << child.output();
+  ASSERT_TRUE(wait_until(
+      child, [&] { return has_frame(out, "plate", steps / 6); }, 120.0))
+      << child.output();
   ASSERT_TRUE(child.running()) << child.output();
   child.signal(SIGTERM);
   // Apart enough that the kernel does not merge them into one pending signal.
@@ -147,8 +150,9 @@ TEST(Interrupt, UnderTimeoutTheFinalStateIsWritten) {
   const fs::path scene = dir / "plate.toml", out = dir / "out";
   // Long enough that the 2 s limit always falls inside the run.
   write_text(scene, breaking_plate(80, 40, 2000000));
-  const std::string cmd = "timeout --preserve-status 2 " + std::string(PDSIM_BINARY) + " run " + scene.string() + " --out " +
-                          out.string() + " --quiet --threads 1 >" + (dir / "timeout.log").string() + " 2>&1";
+  const std::string cmd = "timeout --preserve-status 2 " + std::string(PDSIM_BINARY) + " run " + scene.string() +
+                          " --out " + out.string() + " --quiet --threads 1 >" + (dir / "timeout.log").string() +
+                          " 2>&1";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status)) << read_text(dir / "timeout.log");
   EXPECT_EQ(WEXITSTATUS(status), 143) << read_text(dir / "timeout.log");
@@ -238,7 +242,9 @@ void interrupt_static(const std::string& solver, int sig, int expected_code) {
   write_text(scene, slow_static(solver));
   Child child(run_args(scene, out), dir / "static.log");
   // resolved.toml is written once the model is built; let it iterate a while.
-  ASSERT_TRUE(wait_until(child, [&] { return fs::exists(out / "resolved.toml"); }, 120.0)) << child.output();
+  ASSERT_TRUE(wait_until(
+      child, [&] { return fs::exists(out / "resolved.toml"); }, 120.0))
+      << child.output();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ASSERT_TRUE(child.running()) << "the solver finished before the signal\n" << child.output();
   const auto t0 = std::chrono::steady_clock::now();
@@ -252,7 +258,8 @@ void interrupt_static(const std::string& solver, int sig, int expected_code) {
   EXPECT_EQ(s.at("converged"), false);
   EXPECT_GT(s.at("iterations").get<long>(), 0);
   bool warned = false;
-  for (const auto& w : s.at("warnings")) warned = warned || w.get<std::string>().find("interrupted") != std::string::npos;
+  for (const auto& w : s.at("warnings"))
+    warned = warned || w.get<std::string>().find("interrupted") != std::string::npos;
   EXPECT_TRUE(warned) << s.dump(2);
   const auto frames = pvd_files(out / "plate.pvd");
   ASSERT_EQ(frames.size(), 1u);

@@ -98,10 +98,9 @@ TEST(NumericalFailure, ProgramExitsWithThreeAndRecordsTheFailure) {
   const std::string text = tiny_scene();
   const double stable = stable_step_of(text);
   write_text(dir / "tiny.toml", text);
-  const CommandResult r =
-      run_pdsim({"run", (dir / "tiny.toml").string(), "--out", (dir / "out").string(), "--quiet", "--threads", "1",
-                 "--set", "solver.dt=" + format_real(1.3 * stable), "--set", "solver.allow_unstable=true", "--set",
-                 "solver.steps=100000"});
+  const CommandResult r = run_pdsim({"run", (dir / "tiny.toml").string(), "--out", (dir / "out").string(), "--quiet",
+                                     "--threads", "1", "--set", "solver.dt=" + format_real(1.3 * stable), "--set",
+                                     "solver.allow_unstable=true", "--set", "solver.steps=100000"});
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_CONTAINS(r.output, "numerical failure at step ");
   const auto s = nlohmann::json::parse(read_text(dir / "out" / "summary.json"));
@@ -116,16 +115,18 @@ struct Planted {
   const char* fault;
   const char* field_message;  // what check_finite calls it
 };
-void PrintTo(const Planted& p, std::ostream* os) { *os << p.fault; }
+void PrintTo(const Planted& p, std::ostream* os) {
+  *os << p.fault;
+}
 class PlantedFault : public ::testing::TestWithParam<Planted> {};
 
 TEST_P(PlantedFault, IsReportedAtItsStepPointPositionAndField) {
   const Planted p = GetParam();
   ScratchDir dir(std::string("numerical-planted-") + p.fault);
   const long at_step = 7, point = 23;
-  const std::string text = edited(tiny_scene(), "type = \"velocity_verlet\"\nsteps = 20",
-                                  "type = \"test_faulty\"\nsteps = 20\nat_step = 7\npoint = 23\nfault = \"" +
-                                      std::string(p.fault) + "\"");
+  const std::string text =
+      edited(tiny_scene(), "type = \"velocity_verlet\"\nsteps = 20",
+             "type = \"test_faulty\"\nsteps = 20\nat_step = 7\npoint = 23\nfault = \"" + std::string(p.fault) + "\"");
   write_text(dir / "tiny.toml", text);
   const CommandResult r =
       run_pdsim({"run", (dir / "tiny.toml").string(), "--out", (dir / "out").string(), "--quiet", "--threads", "1",

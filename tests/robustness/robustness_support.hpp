@@ -264,13 +264,16 @@ inline std::string breaking_plate(int nx, int ny, long steps, const std::string&
       .append("]\n");
   s.append("[[crack]]\nfrom = [").append(num(nx * dx / 2)).append(", 0.0]\nto = [").append(num(nx * dx / 2));
   s.append(", ").append(num(ny * dx / 3)).append("]\n");
-  s.append("[material]\ntype = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"
-           "fracture_toughness = 2.0e6\n");
+  s.append(
+      "[material]\ntype = \"bb_isotropic\"\nyoungs_modulus = 200.0e9\ndensity = 7800.0\n"
+      "fracture_toughness = 2.0e6\n");
   s.append("[damage]\ntype = \"critical_stretch\"\n");
-  s.append("[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-20.0, 0.0]\n"
-           "components = [\"x\"]\n");
-  s.append("[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\nvelocity = [20.0, 0.0]\n"
-           "components = [\"x\"]\n");
+  s.append(
+      "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-20.0, 0.0]\n"
+      "components = [\"x\"]\n");
+  s.append(
+      "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\nvelocity = [20.0, 0.0]\n"
+      "components = [\"x\"]\n");
   s.append("[solver]\ntype = \"velocity_verlet\"\nsteps = ").append(std::to_string(steps)).append("\n");
   s.append(solver_extra);
   s.append("[output]\nevery = ").append(std::to_string(std::max<long>(1, steps / 6))).append("\n");

@@ -120,13 +120,31 @@ class Mutator {
   }
 
   Mutant make(int index) {
-    static const char* specials[] = {"0",         "0.0",   "-1",   "-1.0",   "1.0e300", "-1.0e300",
-                                     "1.0e-300",  "nan",   "inf",  "-inf",   "+inf",    "-0.0",
-                                     "2147483648", "9223372036854775807", "-9223372036854775808", "1e9",
-                                     "5e-324",    "1.7976931348623157e308", "0x7fffffff", "1_000",
-                                     "1e200",     "1e17",  "-1e17"};
-    static const char* wrong_values[] = {"\"text\"", "[1.0, 2.0]", "true", "{ a = 1 }", "[]", "\"\"",
-                                         "[[1.0]]", "1979-05-27T07:32:00Z", "[\"x\", 1.0]", "'lit'"};
+    static const char* specials[] = {"0",
+                                     "0.0",
+                                     "-1",
+                                     "-1.0",
+                                     "1.0e300",
+                                     "-1.0e300",
+                                     "1.0e-300",
+                                     "nan",
+                                     "inf",
+                                     "-inf",
+                                     "+inf",
+                                     "-0.0",
+                                     "2147483648",
+                                     "9223372036854775807",
+                                     "-9223372036854775808",
+                                     "1e9",
+                                     "5e-324",
+                                     "1.7976931348623157e308",
+                                     "0x7fffffff",
+                                     "1_000",
+                                     "1e200",
+                                     "1e17",
+                                     "-1e17"};
+    static const char* wrong_values[] = {"\"text\"", "[1.0, 2.0]",           "true",         "{ a = 1 }", "[]", "\"\"",
+                                         "[[1.0]]",  "1979-05-27T07:32:00Z", "[\"x\", 1.0]", "'lit'"};
     Mutant m;
     m.name = name_ + ".mutant" + std::to_string(index) + ".toml";
     std::vector<std::string> l = lines_;
@@ -235,8 +253,14 @@ class Mutator {
       }
       default: {  // bytes that are not TOML, or a table header commented out
         const std::size_t at = rng_() % (text_.size() + 1);
-        static const std::string junk[] = {std::string("\0\xff\xfe", 3), "\xc3\x28", "\"unterminated", "=\n",
-                                           "[[]]\n", "\t\r\n\x0b", "\xe2\x80\xae", "a.b.c.d.e = 1\n"};
+        static const std::string junk[] = {std::string("\0\xff\xfe", 3),
+                                           "\xc3\x28",
+                                           "\"unterminated",
+                                           "=\n",
+                                           "[[]]\n",
+                                           "\t\r\n\x0b",
+                                           "\xe2\x80\xae",
+                                           "a.b.c.d.e = 1\n"};
         const std::string j = junk[rng_() % std::size(junk)];
         if (rng_() % 2 && !headers_.empty()) {
           const std::size_t h = pick(headers_);
@@ -370,8 +394,8 @@ void check_mutant(const Mutant& m, Tally& tally) {
     // body, ...): located like any scene error, at the file or the --set.
     for (const auto& msg : e.messages()) {
       EXPECT_TRUE(msg.find(m.name) != std::string::npos || msg.find("--set") != std::string::npos)
-          << "model: a message that names neither the file nor the override\n  " << msg << "\n  case " << m.name
-          << ": " << m.description;
+          << "model: a message that names neither the file nor the override\n  " << msg << "\n  case " << m.name << ": "
+          << m.description;
     }
   } catch (const std::exception& e) {
     ADD_FAILURE() << "building the model threw " << typeid(e).name() << ": " << e.what() << "\n  case " << m.name

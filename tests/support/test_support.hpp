@@ -33,8 +33,7 @@ struct InProcessRun {
   const CrackSummary& crack() const { return sim->summary().crack; }
 };
 // threads 0: OpenMP's default.
-InProcessRun run_in_process(const std::string& toml, const std::vector<std::string>& overrides = {},
-                            int threads = 0);
+InProcessRun run_in_process(const std::string& toml, const std::vector<std::string>& overrides = {}, int threads = 0);
 // A shipped static scene (path under the repository) solved in this process
 // on one thread without outputs; it must finish (exit 0) and converge.
 struct StaticRun {

@@ -16,12 +16,18 @@ namespace {
 // The s41 plate (20 x 10 um, alpha-Fe, clamped left, 150 MPa right) on a
 // 40 x 20 lattice with m = 3 and a loose ADR tolerance: a few seconds.
 std::vector<std::string> coarse_s41(const std::string& out) {
-  return {"compare", source_path("share/scenes/paper/s41_fe_single_static.toml"), "--set", "lattice.spacing=5e-7",
-          "--set", "lattice.horizon_factor=3", "--set", "solver.tolerance=1e-5", "--out", out, "--quiet", "--threads",
+  return {"compare", source_path("share/scenes/paper/s41_fe_single_static.toml"),
+          "--set",   "lattice.spacing=5e-7",
+          "--set",   "lattice.horizon_factor=3",
+          "--set",   "solver.tolerance=1e-5",
+          "--out",   out,
+          "--quiet", "--threads",
           "1"};
 }
 
-nlohmann::json read_json(const std::filesystem::path& p) { return nlohmann::json::parse(read_text(p)); }
+nlohmann::json read_json(const std::filesystem::path& p) {
+  return nlohmann::json::parse(read_text(p));
+}
 
 TEST(CompareCommand, CoarsePlateEndToEnd) {
   ScratchDir dir("compare-coarse");
@@ -137,7 +143,8 @@ TEST(CompareCommand, RefusesDynamicSolvers) {
   args.insert(args.end(), {"--set", "solver.type=velocity_verlet", "--set", "solver.steps=10"});
   // velocity_verlet has no tolerance key: drop that override.
   for (std::size_t k = 0; k + 1 < args.size(); ++k) {
-    if (args[k + 1] == "solver.tolerance=1e-5") args.erase(args.begin() + static_cast<long>(k), args.begin() + static_cast<long>(k) + 2);
+    if (args[k + 1] == "solver.tolerance=1e-5")
+      args.erase(args.begin() + static_cast<long>(k), args.begin() + static_cast<long>(k) + 2);
   }
   const auto r = run_pdsim(args);
   EXPECT_EQ(r.exit_code, 2) << r.output;

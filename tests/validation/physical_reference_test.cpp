@@ -24,7 +24,9 @@ CommandResult coarse_s41(const std::string& out, const std::string& material) {
                     "--linear", "--out", out, "--quiet", "--threads", "1"});
 }
 
-nlohmann::json read_json(const std::filesystem::path& p) { return nlohmann::json::parse(read_text(p)); }
+nlohmann::json read_json(const std::filesystem::path& p) {
+  return nlohmann::json::parse(read_text(p));
+}
 
 const PointArray* array(const PointCloud& c, const std::string& name) {
   for (const auto& a : c.arrays) {
@@ -77,7 +79,8 @@ TEST(PhysicalReference, AModelOfTheCrystalHasOneContinuum) {
   EXPECT_NEAR(std::sqrt(e2 / r2), j["field_rel_l2"].get<double>(), 1e-9);
   // The reference sampled at the PD points peaks where the reference does: the tip.
   double peak = 0.0;
-  for (std::size_t k = 0; k + 2 < fem->values.size(); k += 3) peak = std::max(peak, std::hypot(fem->values[k], fem->values[k + 1]));
+  for (std::size_t k = 0; k + 2 < fem->values.size(); k += 3)
+    peak = std::max(peak, std::hypot(fem->values[k], fem->values[k + 1]));
   EXPECT_NEAR(peak, j["reference_max_displacement"].get<double>(), 1e-12);
 }
 

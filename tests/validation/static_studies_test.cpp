@@ -19,9 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/test_helpers.hpp"
 #include "pdsim/compare/field_error.hpp"
 #include "pdsim/run/simulation.hpp"
-#include "framework/test_helpers.hpp"
 #include "support/test_support.hpp"
 
 namespace pdsim::test {
@@ -55,7 +55,8 @@ mode = "compare"
 "lattice.spacing" = [5.0e-7, 3.3333333333333335e-7, 2.5e-7]
 "lattice.horizon_factor" = [2, 3, 4]
 )");
-  const CommandResult r = run_pdsim({"study", (dir / "m.toml").string(), "--out", (dir / "out").string(), "--threads", "1"});
+  const CommandResult r =
+      run_pdsim({"study", (dir / "m.toml").string(), "--out", (dir / "out").string(), "--threads", "1"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::vector<fs::path> cases;
   for (const auto& e : fs::directory_iterator(dir / "out" / "cases")) cases.push_back(e.path());
@@ -124,7 +125,8 @@ TEST(StaticStudies, PaperScenesTakeSolverAndModelSwitches) {
 double relative_difference(Model& a, Model& b) {
   ErrorSum sum;
   for (auto c : a.points) {
-    if (a.grid.kind(c) == PointKind::Material) sum.add({a.fields.ux[c], a.fields.uy[c]}, {b.fields.ux[c], b.fields.uy[c]});
+    if (a.grid.kind(c) == PointKind::Material)
+      sum.add({a.fields.ux[c], a.fields.uy[c]}, {b.fields.ux[c], b.fields.uy[c]});
   }
   return sum.result().rel_l2;
 }
@@ -181,7 +183,9 @@ struct CalculixCase {
   const char* csv;
   double coarse_bound, full_bound;
 };
-void PrintTo(const CalculixCase& c, std::ostream* os) { *os << "gamma " << c.gamma_deg << " deg, " << c.csv; }
+void PrintTo(const CalculixCase& c, std::ostream* os) {
+  *os << "gamma " << c.gamma_deg << " deg, " << c.csv;
+}
 
 class S41AgainstCalculix : public ::testing::TestWithParam<CalculixCase> {};
 
@@ -206,7 +210,9 @@ TEST_P(S41AgainstCalculix, FieldError) {
 INSTANTIATE_TEST_SUITE_P(S41, S41AgainstCalculix,
                          ::testing::Values(CalculixCase{0.0, "fe_single_crystal_g0.csv", 0.03, 0.01},
                                            CalculixCase{30.0, "fe_single_crystal_g30.csv", 0.06, 0.02}),
-                         [](const auto& info) { return "gamma" + std::to_string(static_cast<int>(info.param.gamma_deg)); });
+                         [](const auto& info) {
+                           return "gamma" + std::to_string(static_cast<int>(info.param.gamma_deg));
+                         });
 
 }  // namespace
 }  // namespace pdsim::test

@@ -88,8 +88,9 @@ void register_plugins(Registrar& r) {
   PluginDescriptor d;
   d.kind = PluginKind::Material;
   d.name = "pmb_conical";
-  d.description = "isotropic bond-based PD with a conical micromodulus c0 (1 - r/delta), calibrated to the "
-                  "continuum energy (docs/theory.md §3.3)";
+  d.description =
+      "isotropic bond-based PD with a conical micromodulus c0 (1 - r/delta), calibrated to the "
+      "continuum energy (docs/theory.md §3.3)";
   d.schema = isotropic_bond_based_schema();  // E (or a crystal's average), density, fracture keys
   d.check = [](const PluginArgs& a, Diagnostics& diag) { check_isotropic_bond_based(a, "pmb_conical", diag); };
   d.create = [](const PluginArgs& a) { return std::make_unique<PmbConical>(a); };

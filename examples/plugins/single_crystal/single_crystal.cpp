@@ -29,8 +29,7 @@ void register_plugins(pdsim::Registrar& r) {
   d.kind = pdsim::PluginKind::Microstructure;
   d.name = "single_crystal";
   d.description = "one grain over the whole body, of the given orientation (example out-of-tree plugin)";
-  d.schema.real("orientation_deg").with_unit("deg").with_default(0.0).with_doc(
-      "crystal orientation of the body");
+  d.schema.real("orientation_deg").with_unit("deg").with_default(0.0).with_doc("crystal orientation of the body");
   d.create = [](const pdsim::PluginArgs& a) { return std::make_unique<SingleCrystal>(a); };
   r.add(std::move(d));
 }

@@ -11,8 +11,7 @@
 
 namespace pdsim {
 
-Scene load_compare_scene(const std::string& path, const std::vector<std::string>& overrides,
-                         const Registry& registry) {
+Scene load_compare_scene(const std::string& path, const std::vector<std::string>& overrides, const Registry& registry) {
   // Every return is a fresh prvalue: a Scene must not be copied or moved,
   // since its context points into its own tables.
   if (load_scene(path, overrides, registry).has("reference")) return load_scene(path, overrides, registry);
@@ -35,8 +34,8 @@ CompareOutcome run_comparison(const Scene& scene, const Registry& registry, cons
                             "' integrates in time; choose a static solver (e.g. --set solver.type=adr)");
   }
   const Params reference = scene.section("reference");
-  const auto ref_solver = registry.create<ReferenceSolver>(PluginKind::Reference, reference.string("type"),
-                                                           {reference, scene.context()});
+  const auto ref_solver =
+      registry.create<ReferenceSolver>(PluginKind::Reference, reference.string("type"), {reference, scene.context()});
 
   out.dir = options.out_dir.empty() ? std::filesystem::path(scene.section("output").string("directory"))
                                     : std::filesystem::path(options.out_dir);
@@ -107,7 +106,8 @@ CompareOutcome run_comparison(const Scene& scene, const Registry& registry, cons
   report.reference_wall_seconds += own_seconds;
   if (differs) {
     out.warnings.push_back("the model's own continuum differs from the material as the scene states it: model error " +
-                           format_sig(100.0 * report.field.rel_l2, 3) + " % (against the material), discretisation error " +
+                           format_sig(100.0 * report.field.rel_l2, 3) +
+                           " % (against the material), discretisation error " +
                            format_sig(100.0 * report.discretisation.rel_l2, 3) + " % (against the model's continuum)");
   }
 

@@ -22,7 +22,9 @@ void compare_solutions(const Model& m, const ReferenceSolution& ref, const std::
 namespace {
 
 // NaN and infinity have no JSON form: null.
-nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+nlohmann::ordered_json number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+}
 
 }  // namespace
 

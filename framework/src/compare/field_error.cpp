@@ -17,7 +17,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(Vec2 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
 
 }  // namespace
 
@@ -104,11 +106,16 @@ bool split_column(const std::string& column, std::string& name, double& scale) {
   if (us == std::string::npos) return false;
   const std::string unit = column.substr(us + 1);
   name = column.substr(0, us);
-  if (unit == "m") scale = 1.0;
-  else if (unit == "mm") scale = 1e-3;
-  else if (unit == "um") scale = 1e-6;
-  else if (unit == "nm") scale = 1e-9;
-  else return false;
+  if (unit == "m")
+    scale = 1.0;
+  else if (unit == "mm")
+    scale = 1e-3;
+  else if (unit == "um")
+    scale = 1e-6;
+  else if (unit == "nm")
+    scale = 1e-9;
+  else
+    return false;
   return true;
 }
 
@@ -148,8 +155,9 @@ PointReference read_reference_csv(const std::string& path) {
   for (int w = 0; w < 4; ++w) {
     if (column[w] < 0) {
       std::string msg = path;
-      msg.append(":1: no column '").append(wanted[w]).append(
-          "_<unit>' (unit m, mm, um or nm) in the header; expected e.g. x_um,y_um,ux_nm,uy_nm");
+      msg.append(":1: no column '")
+          .append(wanted[w])
+          .append("_<unit>' (unit m, mm, um or nm) in the header; expected e.g. x_um,y_um,ux_nm,uy_nm");
       throw InputError(msg);
     }
   }
@@ -214,8 +222,8 @@ std::vector<double> grid_lines(const std::vector<Vec2>& p, bool x) {
 }
 
 std::size_t line_index(const std::vector<double>& lines, double a) {
-  return static_cast<std::size_t>(std::lower_bound(lines.begin(), lines.end(), a - 1e-9 * (lines.back() - lines.front())) -
-                                  lines.begin());
+  return static_cast<std::size_t>(
+      std::lower_bound(lines.begin(), lines.end(), a - 1e-9 * (lines.back() - lines.front())) - lines.begin());
 }
 
 }  // namespace

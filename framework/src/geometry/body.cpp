@@ -17,7 +17,8 @@ Body Body::from_scene(const Params& root) {
   index = 0;
   for (const auto& c : root.tables("crack")) {
     ++index;
-    b.cracks_.push_back({c.has("name") ? c.string("name") : "crack" + std::to_string(index), c.vec2("from"), c.vec2("to")});
+    b.cracks_.push_back(
+        {c.has("name") ? c.string("name") : "crack" + std::to_string(index), c.vec2("from"), c.vec2("to")});
   }
   return b;
 }

@@ -15,7 +15,9 @@ Vec2 direction(const std::string& opening) {
   return {1, 0};
 }
 
-double orient(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
+double orient(Vec2 a, Vec2 b, Vec2 c) {
+  return cross(b - a, c - a);
+}
 
 bool on_segment(Vec2 a, Vec2 b, Vec2 p) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
@@ -62,7 +64,8 @@ bool Polygon::contains(Vec2 p) const {
 
 double Polygon::distance_to_boundary(Vec2 p) const {
   double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0, j = v_.size() - 1; i < v_.size(); j = i++) d = std::min(d, distance_to_segment(p, v_[j], v_[i]));
+  for (std::size_t i = 0, j = v_.size() - 1; i < v_.size(); j = i++)
+    d = std::min(d, distance_to_segment(p, v_[j], v_[i]));
   return d;
 }
 
@@ -109,14 +112,16 @@ Box Disc::bounds() const {
   return b;
 }
 
-Vec2 Disc::root() const { return half_ ? c_ + r_ * d_ : c_; }
+Vec2 Disc::root() const {
+  return half_ ? c_ + r_ * d_ : c_;
+}
 
 std::unique_ptr<Shape> make_shape(const Params& p) {
   const std::string shape = p.string("shape");
   if (shape == "rectangle") {
     const Vec2 lo = p.vec2("min"), hi = p.vec2("max");
-    return std::make_unique<Polygon>(std::vector<Vec2>{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}},
-                                     0.5 * (lo + hi), "rectangle");
+    return std::make_unique<Polygon>(std::vector<Vec2>{lo, {hi.x, lo.y}, hi, {lo.x, hi.y}}, 0.5 * (lo + hi),
+                                     "rectangle");
   }
   if (shape == "polygon") {
     const auto v = p.vec2s("vertices");

@@ -22,7 +22,8 @@ bool segment_in_body(const Body& body, Vec2 a, Vec2 b, double step) {
 
 bool HiddenBonds::hidden(std::ptrdiff_t k, int o) const {
   if (keys_.empty() || !cell_[static_cast<std::size_t>(k)]) return false;
-  return std::binary_search(keys_.begin(), keys_.end(), static_cast<std::uint64_t>(k) * n_ + static_cast<std::uint64_t>(o));
+  return std::binary_search(keys_.begin(), keys_.end(),
+                            static_cast<std::uint64_t>(k) * n_ + static_cast<std::uint64_t>(o));
 }
 
 HiddenBonds find_hidden_bonds(const Body& body, const Grid& g, const Stencil& st,
@@ -38,8 +39,8 @@ HiddenBonds find_hidden_bonds(const Body& body, const Grid& g, const Stencil& st
   const double step = g.dx() / 16.0;
   for (auto k : points) {
     const Vec2 xk = g.position(k);
-    const bool near = body.distance_to_cutouts(xk) <= reach ||
-                      (concave_outline && body.outer().distance_to_boundary(xk) <= reach);
+    const bool near =
+        body.distance_to_cutouts(xk) <= reach || (concave_outline && body.outer().distance_to_boundary(xk) <= reach);
     if (!near) continue;
     for (int o = 0; o < st.size(); ++o) {
       const auto j = k + st.lin[o];
@@ -47,8 +48,8 @@ HiddenBonds find_hidden_bonds(const Body& body, const Grid& g, const Stencil& st
       // Sampled from the lower cell to the higher, and recorded from both
       // ends: the rule is symmetric bit for bit, even when only one end is
       // near the cut-out.
-      const bool in = k < j ? segment_in_body(body, xk, g.position(j), step)
-                            : segment_in_body(body, g.position(j), xk, step);
+      const bool in =
+          k < j ? segment_in_body(body, xk, g.position(j), step) : segment_in_body(body, g.position(j), xk, step);
       if (in) continue;
       h.keys_.push_back(static_cast<std::uint64_t>(k) * h.n_ + static_cast<std::uint64_t>(o));
       h.keys_.push_back(static_cast<std::uint64_t>(j) * h.n_ + static_cast<std::uint64_t>(st.opposite[o]));

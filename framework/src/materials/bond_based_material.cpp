@@ -7,9 +7,13 @@ namespace pdsim {
 
 using namespace kernels;
 
-ChannelSet BondBasedMaterial::channels() const { return {Channel::Stiffness}; }
+ChannelSet BondBasedMaterial::channels() const {
+  return {Channel::Stiffness};
+}
 
-void BondBasedMaterial::force(const KernelArgs& a, Block block) const { for_bonds(a, block, PmbForce{a.fields}); }
+void BondBasedMaterial::force(const KernelArgs& a, Block block) const {
+  for_bonds(a, block, PmbForce{a.fields});
+}
 
 void BondBasedMaterial::linear_force(const KernelArgs& a, Block block) const {
   for_bonds(a, block, PmbLinearForce{a.fields});

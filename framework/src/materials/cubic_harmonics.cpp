@@ -38,7 +38,9 @@ double CubicBondShape::minimum() const {
   return low;
 }
 
-bool CubicBondShape::acceptable() const { return minimum() >= kHarmonicsMinOverMean * mean(); }
+bool CubicBondShape::acceptable() const {
+  return minimum() >= kHarmonicsMinOverMean * mean();
+}
 
 CubicBondShape fit_cubic_harmonics(double b1, double b2, int K) {
   CubicBondShape s;

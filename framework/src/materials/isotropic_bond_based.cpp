@@ -8,7 +8,9 @@
 
 namespace pdsim {
 
-double bond_based_poisson(Plane plane) { return plane == Plane::Stress ? 1.0 / 3.0 : 0.25; }
+double bond_based_poisson(Plane plane) {
+  return plane == Plane::Stress ? 1.0 / 3.0 : 0.25;
+}
 
 Schema isotropic_bond_based_schema() {
   Schema s;

@@ -9,8 +9,10 @@ void add_density_key(Schema& s) {
 }
 
 void add_fracture_keys(Schema& s) {
-  s.real("fracture_toughness").with_unit("Pa*sqrt(m)").positive().with_doc(
-      "K_Ic; Gc = K_Ic^2 / E (plane stress) or K_Ic^2 (1 - nu^2) / E (plane strain)");
+  s.real("fracture_toughness")
+      .with_unit("Pa*sqrt(m)")
+      .positive()
+      .with_doc("K_Ic; Gc = K_Ic^2 / E (plane stress) or K_Ic^2 (1 - nu^2) / E (plane strain)");
   s.real("energy_release_rate").with_unit("J/m^2").positive().with_doc("Gc directly (instead of fracture_toughness)");
 }
 
@@ -20,8 +22,9 @@ void add_cubic_keys(Schema& s) {
   s.real("C44").with_unit("Pa").positive().make_required().with_doc("cubic stiffness C44");
   // No default value: a polycrystal's [microstructure] replaces it, and the
   // framework warns only when a user wrote both.  Absent means 0.
-  s.real("orientation_deg").with_unit("deg").with_doc(
-      "single crystal: angle of the [100] axis from global x, counter-clockwise (theory.md §1); default 0");
+  s.real("orientation_deg")
+      .with_unit("deg")
+      .with_doc("single crystal: angle of the [100] axis from global x, counter-clockwise (theory.md §1); default 0");
 }
 
 void check_fracture_keys(const Params& material, const SceneContext& ctx, Diagnostics& diag) {

@@ -24,9 +24,13 @@ void add_isotropic_material_keys(Schema& s) {
   s.real("C11").with_unit("Pa").positive().with_doc("a cubic crystal instead of E, nu: its isotropic average is used");
   s.real("C12").with_unit("Pa").with_doc("cubic stiffness C12 (with C11, C44)");
   s.real("C44").with_unit("Pa").positive().with_doc("cubic stiffness C44 (with C11, C12)");
-  s.real("orientation_deg").with_unit("deg").with_doc("a cubic crystal's orientation: accepted, and irrelevant to an isotropic model");
-  s.string("average").one_of({"hill", "voigt"}).with_default(std::string("hill")).with_doc(
-      "the isotropic average of a cubic crystal: Voigt-Reuss-Hill or Voigt (theory.md §2)");
+  s.real("orientation_deg")
+      .with_unit("deg")
+      .with_doc("a cubic crystal's orientation: accepted, and irrelevant to an isotropic model");
+  s.string("average")
+      .one_of({"hill", "voigt"})
+      .with_default(std::string("hill"))
+      .with_doc("the isotropic average of a cubic crystal: Voigt-Reuss-Hill or Voigt (theory.md §2)");
 }
 
 void check_isotropic_material(const Params& m, bool poisson_required, Diagnostics& diag) {
@@ -44,7 +48,8 @@ void check_isotropic_material(const Params& m, bool poisson_required, Diagnostic
     return;
   }
   if (cubic == 0 && !E) {
-    m.error(diag, "youngs_modulus", "missing: give youngs_modulus (and poisson_ratio), or a cubic crystal's C11, C12 and C44");
+    m.error(diag, "youngs_modulus",
+            "missing: give youngs_modulus (and poisson_ratio), or a cubic crystal's C11, C12 and C44");
     return;
   }
   if (E && poisson_required && !m.has("poisson_ratio")) {
@@ -55,8 +60,8 @@ void check_isotropic_material(const Params& m, bool poisson_required, Diagnostic
     const std::string kind = m.string("average");
     const IsotropicAverage a = cubic_average(m.real("C11"), m.real("C12"), m.real("C44"), kind);
     diag.warning(m.key_path("type") + " = '" + m.string("type") + "' is isotropic: the cubic crystal C11 = " +
-                 format_sig(m.real("C11"), 4) + ", C12 = " + format_sig(m.real("C12"), 4) + ", C44 = " +
-                 format_sig(m.real("C44"), 4) + " Pa is replaced by its " +
+                 format_sig(m.real("C11"), 4) + ", C12 = " + format_sig(m.real("C12"), 4) +
+                 ", C44 = " + format_sig(m.real("C44"), 4) + " Pa is replaced by its " +
                  (kind == "voigt" ? "Voigt" : "Voigt-Reuss-Hill") + " average E = " + format_sig(a.E, 4) +
                  " Pa, nu = " + format_sig(a.nu, 4) + " (material.average); its anisotropy is lost");
   }

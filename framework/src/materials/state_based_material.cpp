@@ -43,8 +43,10 @@ void weigh_dilatation(const FieldView& f, const PointWeights& w, std::ptrdiff_t 
 // What a term needs of the deformed bond: nothing when linearised.
 template <bool Linear, class Bond>
 [[gnu::always_inline]] inline auto bond_state(const Bond& b, int i) {
-  if constexpr (Linear) return NoState{};
-  else return kinematics(b, i);
+  if constexpr (Linear)
+    return NoState{};
+  else
+    return kinematics(b, i);
 }
 
 // Dilatation of point k: theta_k = D sum_j g Lambda (|y| - |xi|), with
@@ -58,12 +60,16 @@ struct Dilatation {
   const PointWeights& weights;
   double D;
   template <class Bond>
-  [[gnu::always_inline]] auto state(const Bond& b, int i) const { return bond_state<Linear>(b, i); }
+  [[gnu::always_inline]] auto state(const Bond& b, int i) const {
+    return bond_state<Linear>(b, i);
+  }
   template <class Bond, class Kin>
   [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, Kin k) const {
     const double g = b.template ch<Channel::Dilatation>(i);
-    if constexpr (Linear) return {g * linear_extension(b, i)};
-    else return {g * (b.g.len * b.g.len + k.dot) * k.inv_y * b.g.il * k.ext};
+    if constexpr (Linear)
+      return {g * linear_extension(b, i)};
+    else
+      return {g * (b.g.len * b.g.len + k.dot) * k.inv_y * b.g.il * k.ext};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 1>& s) const {
     f.theta[cell] = D * s[0];
@@ -84,8 +90,8 @@ template <bool TwoSided, class Bond>
   if constexpr (TwoSided) {
     double* const* H = f.htheta;
     const int o = b.g.o;
-    return {b.g.w * b.g.il,
-            (H[0][b.k(i)] + H[0][b.j(i)]) + (H[1][b.k(i)] + H[1][b.j(i)]) * st.cos2[o] + (H[2][b.k(i)] + H[2][b.j(i)]) * st.sin2[o]};
+    return {b.g.w * b.g.il, (H[0][b.k(i)] + H[0][b.j(i)]) + (H[1][b.k(i)] + H[1][b.j(i)]) * st.cos2[o] +
+                                (H[2][b.k(i)] + H[2][b.j(i)]) * st.sin2[o]};
   } else {
     return {b.template ch<Channel::Dilatation>(i), f.theta[b.k(i)] + f.theta[b.j(i)]};
   }
@@ -101,10 +107,12 @@ struct Force {
   const Stencil& st;
   Constants c;
   template <class Bond>
-  [[gnu::always_inline]] auto state(const Bond& b, int i) const { return bond_state<Linear>(b, i); }
+  [[gnu::always_inline]] auto state(const Bond& b, int i) const {
+    return bond_state<Linear>(b, i);
+  }
   template <class Bond, class Kin>
   [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, Kin k) const {
-    const DilatationFactors dil = dilatation_factors<Moment && !Bond::kDeep>(f, st, b, i);
+    const DilatationFactors dil = dilatation_factors < Moment && !Bond::kDeep > (f, st, b, i);
     const double kb = b.template ch<Channel::Stiffness>(i);
     if constexpr (Linear) {
       const double t = c.A * dil.coef * dil.sum + c.B * kb * linear_extension(b, i);
@@ -127,7 +135,9 @@ struct Energy {
   double a_coef, delta;
   double* W;
   template <class Bond>
-  BondKinematics state(const Bond& b, int i) const { return kinematics(b, i); }
+  BondKinematics state(const Bond& b, int i) const {
+    return kinematics(b, i);
+  }
   template <class Bond>
   [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, BondKinematics k) const {
     return {b.own(i, b.template ch<Channel::Stiffness>(i)) * k.ext * k.ext};
@@ -180,8 +190,14 @@ struct Rows {
     const double gdil = moment ? wl : g;
     const double gj = moment ? wl * weights.h_at(b.j(i), st, b.g.o) : g;
     const double dil = std::abs(c.A) * gdil * (T[b.k(i)] + T[b.j(i)]);
-    return {2.0 * kb * anx * an + dil * anx, 2.0 * kb * any * an + dil * any, kb * nx * nx, kb * ny * ny,
-            g * nx, g * ny, gj * gj * nx * nx, gj * gj * ny * ny};
+    return {2.0 * kb * anx * an + dil * anx,
+            2.0 * kb * any * an + dil * any,
+            kb * nx * nx,
+            kb * ny * ny,
+            g * nx,
+            g * ny,
+            gj * gj * nx * nx,
+            gj * gj * ny * ny};
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 8>& s) const {
     bound[cell] = std::max(s[0], s[1]);
@@ -198,7 +214,9 @@ void run_force(const KernelArgs& a, Block block, Constants c) {
 
 }  // namespace
 
-ChannelSet StateBasedMaterial::channels() const { return {Channel::Stiffness, Channel::Dilatation}; }
+ChannelSet StateBasedMaterial::channels() const {
+  return {Channel::Stiffness, Channel::Dilatation};
+}
 
 void StateBasedMaterial::precompute(const KernelArgs& a, Block block) const {
   for_bonds(a, block, Dilatation<false>{a.fields, a.bonds.weights, d_ * delta_});

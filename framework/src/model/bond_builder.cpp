@@ -36,10 +36,9 @@ ModelBuilder::BondValues ModelBuilder::bond_coefs(std::ptrdiff_t k, int o) const
     std::fill(G.begin(), G.end(), 0.5 * (wts.g_at(k, st, oc) + wts.g_at(j, st, oc)));
   } else {
     for (std::size_t t = 0; t < G.size(); ++t) {
-      G[t] = factors_.terms[0].empty()
-                 ? 1.0
-                 : bond_correction(factors_.terms[0][t][k], factors_.terms[1][t][k], factors_.terms[0][t][j],
-                                   factors_.terms[1][t][j], nx, ny);
+      G[t] = factors_.terms[0].empty() ? 1.0
+                                       : bond_correction(factors_.terms[0][t][k], factors_.terms[1][t][k],
+                                                         factors_.terms[0][t][j], factors_.terms[1][t][j], nx, ny);
     }
   }
   BondValues c{};

@@ -33,7 +33,8 @@ const char* channel_name(Channel c) {
 std::size_t NeighbourList::bytes() const {
   std::size_t coefs = 0;
   for (const auto& c : ch) coefs += c.size();
-  return sizeof(std::ptrdiff_t) * (point.size() + neighbour.size()) + sizeof(std::size_t) * begin.size() + sizeof(int) * offset.size() +
+  return sizeof(std::ptrdiff_t) * (point.size() + neighbour.size()) + sizeof(std::size_t) * begin.size() +
+         sizeof(int) * offset.size() +
          sizeof(double) * (xi_x.size() + xi_y.size() + length.size() + weight.size() + coefs) + alive.size();
 }
 
@@ -58,7 +59,9 @@ std::size_t PointWeights::bytes() const {
   return sizeof(double) * n;
 }
 
-std::size_t BondSystem::bond_state_bytes() const { return sizeof(std::uint64_t) * alive.size() + list.alive.size(); }
+std::size_t BondSystem::bond_state_bytes() const {
+  return sizeof(std::uint64_t) * alive.size() + list.alive.size();
+}
 
 std::size_t BondSystem::bond_data_bytes() const {
   return coef.bytes() + list.bytes() + bond_state_bytes() + segments.size() * sizeof(Segment) + weights.bytes();
@@ -158,8 +161,9 @@ void Model::stiffness_rows(std::vector<double>& bound, std::vector<double>& diag
   FieldView view{fields.ux.data(), fields.uy.data(), nullptr, nullptr, nullptr};
   const KernelArgs args = kernel_args(view, false);
   const Material& mat = *material;
-  two_phase([&](Block b) { mat.stiffness_rows(args, b, 0, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); },
-            [&](Block b) { mat.stiffness_rows(args, b, 1, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); });
+  two_phase(
+      [&](Block b) { mat.stiffness_rows(args, b, 0, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); },
+      [&](Block b) { mat.stiffness_rows(args, b, 1, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); });
 }
 
 // Calls fn(k, j, offset or -1, alive) for every existing bond of every point.
@@ -170,7 +174,8 @@ static void for_each_bond_state(const Model& m, Fn&& fn) {
   if (b.use_neighbour_list) {
     const NeighbourList& l = b.list;
     for (std::size_t p = 0; p < l.point.size(); ++p) {
-      for (std::size_t q = l.begin[p]; q < l.begin[p + 1]; ++q) fn(l.point[p], l.neighbour[q], l.weight[q], l.alive[q] != 0);
+      for (std::size_t q = l.begin[p]; q < l.begin[p + 1]; ++q)
+        fn(l.point[p], l.neighbour[q], l.weight[q], l.alive[q] != 0);
     }
     return;
   }
@@ -216,8 +221,8 @@ void Model::broken_bond_counts(std::size_t& broken, std::size_t& intergranular) 
 }
 
 std::size_t Model::point_bytes() const {
-  return fields.bytes() + grid.cells() * (sizeof(std::uint8_t) + sizeof(unsigned char)) +
-         grain.size() * sizeof(int) + no_fail.size() + bonds.family_weight.size() * sizeof(double);
+  return fields.bytes() + grid.cells() * (sizeof(std::uint8_t) + sizeof(unsigned char)) + grain.size() * sizeof(int) +
+         no_fail.size() + bonds.family_weight.size() * sizeof(double);
 }
 
 }  // namespace pdsim

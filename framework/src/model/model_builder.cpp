@@ -29,9 +29,10 @@ std::unique_ptr<Model> ModelBuilder::build() {
   mark_no_fail();
   find_precracks();
   compute_corrections();
-  if (m_->damage) m_->damage->bind(*m_->material, m_->context.has_microstructure
-                                                      ? scene_.section("microstructure").real("grain_boundary_coefficient")
-                                                      : 1.0);
+  if (m_->damage)
+    m_->damage->bind(*m_->material, m_->context.has_microstructure
+                                        ? scene_.section("microstructure").real("grain_boundary_coefficient")
+                                        : 1.0);
   build_bonds();
   if (m_->bonds.use_neighbour_list) build_neighbour_list();
   allocate_fields();
@@ -43,8 +44,8 @@ std::unique_ptr<Model> ModelBuilder::build() {
 void ModelBuilder::create_plugins() {
   const SceneContext& ctx = m_->context;
   const Params corrections = scene_.section("corrections");
-  m_->volume_correction = registry_.create<VolumeCorrection>(PluginKind::VolumeCorrection,
-                                                             corrections.string("volume"), {corrections, ctx});
+  m_->volume_correction = registry_.create<VolumeCorrection>(PluginKind::VolumeCorrection, corrections.string("volume"),
+                                                             {corrections, ctx});
   m_->surface_correction = registry_.create<SurfaceCorrection>(PluginKind::SurfaceCorrection,
                                                                corrections.string("surface"), {corrections, ctx});
   const Params material = scene_.section("material");
@@ -76,8 +77,8 @@ void ModelBuilder::build_lattice() {
   const double cells_x = (box.max.x - box.min.x) / dx, cells_y = (box.max.y - box.min.y) / dx;
   constexpr double kMaxCells = 2.0e9;
   if (!(cells_x * cells_y < kMaxCells)) {
-    scene_.section("lattice").fail("spacing", "the lattice would have " + format_sig(cells_x * cells_y, 3) +
-                                                  " cells; increase the spacing");
+    scene_.section("lattice").fail(
+        "spacing", "the lattice would have " + format_sig(cells_x * cells_y, 3) + " cells; increase the spacing");
   }
   body_nx_ = std::max(1, static_cast<int>(std::ceil(cells_x - 1e-9)));
   body_ny_ = std::max(1, static_cast<int>(std::ceil(cells_y - 1e-9)));
@@ -185,10 +186,12 @@ std::vector<std::ptrdiff_t> ModelBuilder::side_cells(Side side, int layers, bool
   const int n = fictitious ? layers : 1;
   for (int l = 0; l < n; ++l) {
     if (side == Side::Left || side == Side::Right) {
-      const int i = side == Side::Left ? (fictitious ? body_i0_ - 1 - l : body_i0_) : (fictitious ? i_last + 1 + l : i_last);
+      const int i =
+          side == Side::Left ? (fictitious ? body_i0_ - 1 - l : body_i0_) : (fictitious ? i_last + 1 + l : i_last);
       for (int j = body_j0_; j <= j_last; ++j) take(i, j);
     } else {
-      const int j = side == Side::Bottom ? (fictitious ? body_j0_ - 1 - l : body_j0_) : (fictitious ? j_last + 1 + l : j_last);
+      const int j =
+          side == Side::Bottom ? (fictitious ? body_j0_ - 1 - l : body_j0_) : (fictitious ? j_last + 1 + l : j_last);
       for (int i = body_i0_; i <= i_last; ++i) take(i, j);
     }
   }
@@ -230,8 +233,10 @@ void ModelBuilder::apply_boundaries() {
       const unsigned char bits = (grp.constrain_x ? kConstrainX : 0) | (grp.constrain_y ? kConstrainY : 0);
       for (auto c : grp.cells) {
         if (m_->constrained[c] & bits) {
-          b.source.fail("name", "boundary '" + grp.name + "' prescribes a component that another boundary already "
-                                "prescribes at point (" + format_sig(g.position(c).x) + ", " + format_sig(g.position(c).y) + ")");
+          b.source.fail("name", "boundary '" + grp.name +
+                                    "' prescribes a component that another boundary already "
+                                    "prescribes at point (" +
+                                    format_sig(g.position(c).x) + ", " + format_sig(g.position(c).y) + ")");
         }
         m_->constrained[c] |= bits;
       }
@@ -306,17 +311,17 @@ void ModelBuilder::compute_corrections() {
   std::vector<double> rad;
   for (double d : m_->orientation_deg) rad.push_back(d * std::numbers::pi / 180.0);
   CorrectionInput in{m_->grid,
-                           m_->bonds.stencil,
-                           m_->grain.empty() ? nullptr : &m_->grain,
-                           rad,
-                           terms_,
-                           m_->material->uses_dilatation(),
-                           m_->material->dilatation_constant(),
-                           m_->context.horizon,
-                           m_->context.thickness,
-                           {},
-                           nullptr,
-                           {}};
+                     m_->bonds.stencil,
+                     m_->grain.empty() ? nullptr : &m_->grain,
+                     rad,
+                     terms_,
+                     m_->material->uses_dilatation(),
+                     m_->material->dilatation_constant(),
+                     m_->context.horizon,
+                     m_->context.thickness,
+                     {},
+                     nullptr,
+                     {}};
   const Material& material = *m_->material;
   in.bond_constant = [&material](double phi, double r, int gk, int gj, std::span<const double> G) {
     return material.bond_constant(phi, r, gk, gj, G);
@@ -388,7 +393,8 @@ void ModelBuilder::make_blocks() {
   std::vector<Block>& blocks = m_->blocks_;
   const BondSystem& B = m_->bonds;
   if (B.use_neighbour_list) {
-    for (std::size_t p = 0; p < B.list.point.size(); p += 512) blocks.push_back({p, std::min(p + 512, B.list.point.size())});
+    for (std::size_t p = 0; p < B.list.point.size(); p += 512)
+      blocks.push_back({p, std::min(p + 512, B.list.point.size())});
     return;
   }
   std::size_t begin = 0, points = 0;

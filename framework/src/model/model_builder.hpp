@@ -21,8 +21,8 @@ class ModelBuilder {
   using BondValues = std::array<double, kChannelCount>;
   // The classes of the points for the stencil kernels (bond_builder.cpp).
   struct PointClasses {
-    std::vector<unsigned char> bulk;           // per cell: the whole family exists
-    std::vector<int> table_of;                 // per cell: deep table, or -1 (shallow)
+    std::vector<unsigned char> bulk;             // per cell: the whole family exists
+    std::vector<int> table_of;                   // per cell: deep table, or -1 (shallow)
     std::vector<std::ptrdiff_t> representative;  // per deep table: one of its points
   };
 

@@ -1,13 +1,13 @@
 #include "pdsim/output/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <string_view>
 #include <vector>
-#include <fcntl.h>
-#include <signal.h>
-#include <unistd.h>
 
 #include "pdsim/core/errors.hpp"
 

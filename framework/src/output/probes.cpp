@@ -51,8 +51,8 @@ std::vector<ProbeSample> sample_line(const Grid& g, const std::vector<double>& u
   for (int k = 0; k < points; ++k) {
     const double t = points > 1 ? static_cast<double>(k) / (points - 1) : 0.0;
     const Vec2 p = from + t * (to - from);
-    out.push_back({p.x, p.y, interpolate(g, ux, p), interpolate(g, uy, p),
-                   damage.empty() ? 0.0 : interpolate(g, damage, p)});
+    out.push_back(
+        {p.x, p.y, interpolate(g, ux, p), interpolate(g, uy, p), damage.empty() ? 0.0 : interpolate(g, damage, p)});
   }
   return out;
 }

@@ -8,10 +8,10 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
@@ -33,7 +33,9 @@ constexpr std::array<std::array<double, 3>, 9> kViridis{{{0.267, 0.005, 0.329},
                                                          {0.267, 0.749, 0.441},
                                                          {0.993, 0.906, 0.144}}};
 
-std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5); }
+std::uint8_t to_byte(double v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5);
+}
 
 }  // namespace
 
@@ -54,7 +56,8 @@ Rgb diverging(double t) {
   return {255, to_byte(1.0 - 0.7 * t), to_byte(1.0 - 0.8 * t)};
 }
 
-RgbImage::RgbImage(int width, int height, Rgb bg) : w_(width), h_(height), px_(static_cast<std::size_t>(width) * height * 3) {
+RgbImage::RgbImage(int width, int height, Rgb bg)
+    : w_(width), h_(height), px_(static_cast<std::size_t>(width) * height * 3) {
   for (std::size_t i = 0; i < px_.size(); i += 3) {
     px_[i] = bg.r;
     px_[i + 1] = bg.g;

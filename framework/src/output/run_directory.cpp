@@ -84,11 +84,11 @@ void prepare_run_directory(const fs::path& dir, RunDirectoryMode mode) {
   });
   if (!earlier_run) return;
   if (mode == RunDirectoryMode::Fresh) {
-    std::vector<std::string> shown(previous.begin(), previous.begin() + static_cast<std::ptrdiff_t>(
-                                                                            std::min<std::size_t>(previous.size(), 6)));
+    std::vector<std::string> shown(
+        previous.begin(), previous.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(previous.size(), 6)));
     if (previous.size() > shown.size()) shown.push_back("...");
-    throw InputError("output directory " + dir.string() + " holds the outputs of an earlier run (" +
-                     join(shown, ", ") + "); continue that run with --resume, replace its outputs with --overwrite, " +
+    throw InputError("output directory " + dir.string() + " holds the outputs of an earlier run (" + join(shown, ", ") +
+                     "); continue that run with --resume, replace its outputs with --overwrite, " +
                      "or choose another --out");
   }
   for (const auto& f : previous) {

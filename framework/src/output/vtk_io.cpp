@@ -71,7 +71,8 @@ void write_vtu(const std::filesystem::path& path, const PointCloud& cloud) {
       arr->SetName(a.name.c_str());
       arr->SetNumberOfComponents(a.components);
       arr->SetNumberOfTuples(n);
-      for (std::size_t i = 0; i < a.values.size(); ++i) arr->SetValue(static_cast<vtkIdType>(i), static_cast<int>(a.values[i]));
+      for (std::size_t i = 0; i < a.values.size(); ++i)
+        arr->SetValue(static_cast<vtkIdType>(i), static_cast<int>(a.values[i]));
       grid->GetPointData()->AddArray(arr);
     } else {
       vtkNew<vtkDoubleArray> arr;

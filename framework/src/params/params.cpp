@@ -1,7 +1,7 @@
 #include "pdsim/params/params.hpp"
 
-#include <stdexcept>
 #include <toml++/toml.h>
+#include <stdexcept>
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/params/toml_params.hpp"
@@ -11,7 +11,9 @@ namespace pdsim {
 namespace {
 
 // The opaque table pointers of Params, as what they are.
-const toml::table* toml_table(const void* table) { return static_cast<const toml::table*>(table); }
+const toml::table* toml_table(const void* table) {
+  return static_cast<const toml::table*>(table);
+}
 
 }  // namespace
 
@@ -42,8 +44,9 @@ SourcePos source_of(const toml::node& node, const std::string& fallback_file) {
 Params::Params(const void* table, const void* source, std::string path, std::string file)
     : table_(table), source_(source), path_(std::move(path)), file_(std::move(file)) {}
 
-bool Params::has(const std::string& key) const { return table_ && toml_table(table_)->contains(key); }
-
+bool Params::has(const std::string& key) const {
+  return table_ && toml_table(table_)->contains(key);
+}
 
 double Params::real(const std::string& key) const {
   const auto& n = TomlParams::node(*this, key);

@@ -143,8 +143,8 @@ void Registry::load_library(const std::filesystem::path& path) {
     throw PluginError("plugin library " + path.string() + " could not be loaded: " + e.what());
   }
   if (!library->has(kPluginEntrySymbol)) {
-    throw PluginError("plugin library " + path.string() + " has no entry point '" +
-                      std::string(kPluginEntrySymbol) + "' (was it built with PDSIM_PLUGIN?)");
+    throw PluginError("plugin library " + path.string() + " has no entry point '" + std::string(kPluginEntrySymbol) +
+                      "' (was it built with PDSIM_PLUGIN?)");
   }
   PluginEntryFn* entry = nullptr;
   try {

@@ -10,8 +10,8 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
-#include <iostream>
 #include <functional>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -71,7 +71,9 @@ bool get_str(std::istream& i, std::string& s) {
   return static_cast<bool>(i);
 }
 
-std::filesystem::path checkpoint_dir(const std::filesystem::path& out) { return out / "checkpoints"; }
+std::filesystem::path checkpoint_dir(const std::filesystem::path& out) {
+  return out / "checkpoints";
+}
 
 std::uint64_t fingerprint(const Scene& scene) {
   // The resolved scene without the output directory, which --out may change.
@@ -99,8 +101,9 @@ std::optional<std::string> checkpoint_payload(const std::filesystem::path& path)
   const std::string bytes = buf.str();
   if (!in || bytes.size() < kFrameBytes) return std::nullopt;
   if (std::equal(kMagicV1, kMagicV1 + 8, bytes.data())) {
-    throw InputError(path.string() + ": a checkpoint of an earlier pdsim version, without a checksum; start the run "
-                                     "again with --overwrite");
+    throw InputError(path.string() +
+                     ": a checkpoint of an earlier pdsim version, without a checksum; start the run "
+                     "again with --overwrite");
   }
   const std::size_t end = bytes.size() - sizeof(kTrailer);
   if (!std::equal(kMagic, kMagic + 8, bytes.data()) || !std::equal(kTrailer, kTrailer + 8, bytes.data() + end)) {
@@ -112,8 +115,9 @@ std::optional<std::string> checkpoint_payload(const std::filesystem::path& path)
   const std::uint32_t computed = crc32(std::string_view(bytes.data(), body));
   if (stored != computed) {
     throw InputError(path.string() + ": the checkpoint is corrupted (CRC-32 " + hex32(computed) + ", stored " +
-                     hex32(stored) + "); remove it to resume from an older checkpoint, or start again with "
-                                     "--overwrite");
+                     hex32(stored) +
+                     "); remove it to resume from an older checkpoint, or start again with "
+                     "--overwrite");
   }
   return bytes.substr(sizeof(kMagic), body - sizeof(kMagic));
 }
@@ -202,8 +206,9 @@ bool Simulation::load_checkpoint() {
     std::uint64_t fp = 0;
     get(in, fp);
     if (fp != fingerprint(scene_)) {
-      throw InputError(path.string() + ": this checkpoint belongs to a different scene (or other overrides); "
-                                       "resume with the same scene and --set options, or remove it");
+      throw InputError(path.string() +
+                       ": this checkpoint belongs to a different scene (or other overrides); "
+                       "resume with the same scene and --set options, or remove it");
     }
     long step = 0;
     double t = 0;

@@ -53,8 +53,14 @@ void install_interrupt_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-int interrupt_signal() { return g_signal.load(); }
-void clear_interrupt() { g_signal.store(0); }
-void request_interrupt(int signal) { g_signal.store(signal); }
+int interrupt_signal() {
+  return g_signal.load();
+}
+void clear_interrupt() {
+  g_signal.store(0);
+}
+void request_interrupt(int signal) {
+  g_signal.store(signal);
+}
 
 }  // namespace pdsim

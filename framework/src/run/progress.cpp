@@ -1,9 +1,9 @@
 #include "pdsim/run/progress.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <unistd.h>
 
 #include "pdsim/util/format.hpp"
 

@@ -45,7 +45,8 @@ std::string summary_json(const RunSummary& s) {
   if (s.has_crack) {
     nlohmann::ordered_json c;
     c["initiated"] = s.crack.initiated;
-    c["initiation_time"] = s.crack.initiated ? nlohmann::ordered_json(s.crack.initiation_time) : nlohmann::ordered_json();
+    c["initiation_time"] =
+        s.crack.initiated ? nlohmann::ordered_json(s.crack.initiation_time) : nlohmann::ordered_json();
     c["length"] = s.crack.length;
     c["average_speed"] = s.crack.average_speed;
     c["intergranular_fraction"] = s.crack.intergranular_fraction;

@@ -74,7 +74,8 @@ void Simulation::setup() {
     remove_stale_partials(dir);
     write_file_atomic(dir / "resolved.toml", scene_.resolved_text());
   }
-  if (model_->damage) crack_ = std::make_unique<CrackTracker>(*model_, scene_.section("damage").real("cracked_threshold"));
+  if (model_->damage)
+    crack_ = std::make_unique<CrackTracker>(*model_, scene_.section("damage").real("cracked_threshold"));
 
   summary_.scene = scene_.section("scene").string("name");
   summary_.scene_file = scene_.file();
@@ -218,10 +219,9 @@ void Simulation::finish_summary() {
   const bool nonlinear = m.force_evaluations() > 0 && m.force_seconds() > 0;
   summary_.force_evaluations = nonlinear ? m.force_evaluations() : m.linear_evaluations();
   summary_.force_seconds = nonlinear ? m.force_seconds() : m.linear_seconds();
-  summary_.bond_visits_per_second =
-      summary_.force_seconds > 0
-          ? static_cast<double>(m.bonds.bond_count) * summary_.force_evaluations / summary_.force_seconds
-          : 0.0;
+  summary_.bond_visits_per_second = summary_.force_seconds > 0 ? static_cast<double>(m.bonds.bond_count) *
+                                                                     summary_.force_evaluations / summary_.force_seconds
+                                                               : 0.0;
   summary_.linear_evaluations = m.linear_evaluations();
   summary_.linear_seconds = m.linear_seconds();
   if (m.bonds.has_bond_state) {
@@ -244,11 +244,17 @@ void Simulation::finish_summary() {
       m.bonds.weights.empty() ? -1 : static_cast<long long>(m.correction_fallback_points);
 }
 
-bool Simulation::interrupted() const { return interrupt_signal() != 0; }
+bool Simulation::interrupted() const {
+  return interrupt_signal() != 0;
+}
 
-void Simulation::apply_boundary_conditions(double t) { boundaries_->apply(t); }
+void Simulation::apply_boundary_conditions(double t) {
+  boundaries_->apply(t);
+}
 
-StableStep Simulation::stable_step() { return estimate_stable_step(*model_); }
+StableStep Simulation::stable_step() {
+  return estimate_stable_step(*model_);
+}
 
 void Simulation::check_finite(long step, double t) const {
   const Model& m = *model_;
@@ -267,8 +273,12 @@ void Simulation::check_finite(long step, double t) const {
       if (std::isfinite(v[c])) continue;
       const Vec2 x = m.grid.position(c);
       std::string msg = "numerical failure at step " + std::to_string(step) + " (t = " + format_sig(t, 6) +
-                        " s): " + ch.name + " is " + (std::isnan(v[c]) ? "NaN" : v[c] > 0 ? "+Inf" : "-Inf") + " at point " + std::to_string(p) + " (x = " +
-                        format_sig(x.x, 6) + ", y = " + format_sig(x.y, 6) + ")";
+                        " s): " + ch.name + " is " +
+                        (std::isnan(v[c]) ? "NaN"
+                         : v[c] > 0       ? "+Inf"
+                                          : "-Inf") +
+                        " at point " + std::to_string(p) + " (x = " + format_sig(x.x, 6) +
+                        ", y = " + format_sig(x.y, 6) + ")";
       if (summary_.dt > 0 && summary_.dt_stable > 0 && summary_.dt > summary_.dt_stable) {
         msg += "; dt = " + format_sig(summary_.dt) + " s exceeds the stable step " + format_sig(summary_.dt_stable) +
                " s (solver.allow_unstable is set)";
@@ -346,10 +356,10 @@ bool Simulation::iteration(long it, double residual, double tolerance) {
   // max_iterations; a solver that cannot see its residual passes NaN, and
   // the line then shows progress only.
   if (it % 10 == 0 || it <= 1) {
-    progress_->update_converging(it, residual, tolerance,
-                               std::isnan(residual) ? std::string()
-                                                    : "residual " + format_sig(residual, 3) + " (tolerance " +
-                                                          format_sig(tolerance, 2) + ")");
+    progress_->update_converging(
+        it, residual, tolerance,
+        std::isnan(residual) ? std::string()
+                             : "residual " + format_sig(residual, 3) + " (tolerance " + format_sig(tolerance, 2) + ")");
   }
   return !interrupted();
 }

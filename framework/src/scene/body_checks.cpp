@@ -15,7 +15,8 @@ namespace {
 std::vector<Vec2> samples(Vec2 a, Vec2 b, double spacing, int at_least) {
   const double len = std::hypot(b.x - a.x, b.y - a.y);
   const double wanted = spacing > 0 ? len / spacing : 0.0;
-  const int n = static_cast<int>(std::clamp(std::isfinite(wanted) ? wanted : 1.0e4, static_cast<double>(at_least), 1.0e4));
+  const int n =
+      static_cast<int>(std::clamp(std::isfinite(wanted) ? wanted : 1.0e4, static_cast<double>(at_least), 1.0e4));
   std::vector<Vec2> out;
   for (int k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) / n;

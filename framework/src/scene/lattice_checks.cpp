@@ -52,8 +52,8 @@ Scan find_point(const BodyLattice& l, const Box& window, const std::function<boo
 void check_region(const BodyLattice& l, const Body& body, const Box& region, const Params& owner, double slack,
                   const std::string& what, Diagnostics& diag) {
   const Box box{{region.min.x - slack, region.min.y - slack}, {region.max.x + slack, region.max.y + slack}};
-  const bool inside_box = box.min.x >= l.box.min.x && box.min.y >= l.box.min.y && box.max.x <= l.box.max.x &&
-                          box.max.y <= l.box.max.y;
+  const bool inside_box =
+      box.min.x >= l.box.min.x && box.min.y >= l.box.min.y && box.max.x <= l.box.max.x && box.max.y <= l.box.max.y;
   if (!inside_box) return;
   const auto in = [&](Vec2 p) { return box.contains(p) && body.contains(p); };
   if (find_point(l, box, in) == Scan::None) owner.error(diag, "region", what);
@@ -90,7 +90,8 @@ void check_lattice_points(const Params& root, const SceneContext& ctx, const Sce
                                "the cut-outs remove every lattice point of the body; make them smaller or move them");
     } else {
       lattice.error(diag, "spacing",
-                    "the body holds no lattice point: the spacing " + format_sig(l.dx, 3) + " m is not below the body's " +
+                    "the body holds no lattice point: the spacing " + format_sig(l.dx, 3) +
+                        " m is not below the body's " +
                         format_sig(std::min(l.box.max.x - l.box.min.x, l.box.max.y - l.box.min.y), 3) +
                         " m extent; decrease the spacing");
     }

@@ -48,8 +48,8 @@ bool parse_value(const Override& o, toml::table& holder, Diagnostics& diag) {
     holder = toml::parse("v = " + quote_toml_string(o.value), source);
     return true;
   } catch (const toml::parse_error& e) {
-    diag.error(override_pos(o), "value '" + o.value + "' of '" + o.key + "' could not be read: " +
-                                    std::string(e.description()));
+    diag.error(override_pos(o),
+               "value '" + o.value + "' of '" + o.key + "' could not be read: " + std::string(e.description()));
     return false;
   }
 }
@@ -137,8 +137,8 @@ bool walk(toml::table& scene, const Override& o, const toml::node* created, Targ
       ++i;
       continue;
     }
-    diag.error(override_pos(o), "'" + walked + "' is a value, not a table, so '" + o.key + "' cannot be " +
-                                    (o.unset ? "unset" : "set"));
+    diag.error(override_pos(o),
+               "'" + walked + "' is a value, not a table, so '" + o.key + "' cannot be " + (o.unset ? "unset" : "set"));
     return false;
   }
   return false;
@@ -182,7 +182,9 @@ bool dotted_key_is_valid(const std::string& key, const SourcePos& pos, Diagnosti
 
 }  // namespace
 
-std::string unset_override(const std::string& key) { return kUnsetPrefix + key; }
+std::string unset_override(const std::string& key) {
+  return kUnsetPrefix + key;
+}
 
 bool parse_override(const std::string& text, Override& out, Diagnostics& diag) {
   const std::size_t eq = text.find('=');

@@ -51,7 +51,8 @@ void run_plugin_check(const Registry& registry, PluginKind kind, const std::stri
     for (const auto& m : e.messages()) diag.error(SourcePos{}, m);
   } catch (const std::exception& e) {
     diag.error(params.where(), std::string(kind_name(kind)) + " plugin '" + name + "' (" +
-                                   registry.describe_library(*plugin) + ") failed while checking the scene: " + e.what());
+                                   registry.describe_library(*plugin) +
+                                   ") failed while checking the scene: " + e.what());
   }
 }
 
@@ -102,8 +103,9 @@ SceneSpecs check_scene(const Params& root, const SceneContext& ctx, const Regist
   // exactly with fmod when the model is built.
   if (material.has("orientation_deg") && !(std::abs(material.real("orientation_deg")) <= kMaxOrientationDeg)) {
     material.error(diag, "orientation_deg",
-                   "value " + format_sig(material.real("orientation_deg")) + " deg is beyond +-1e6 deg; give the angle "
-                   "of the [100] axis from x, e.g. in [-180, 180]");
+                   "value " + format_sig(material.real("orientation_deg")) +
+                       " deg is beyond +-1e6 deg; give the angle "
+                       "of the [100] axis from x, e.g. in [-180, 180]");
   }
   if (ctx.has_microstructure && material.has("orientation_deg")) {
     diag.warning("material.orientation_deg is ignored: [microstructure] assigns an orientation to every grain");

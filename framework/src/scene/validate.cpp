@@ -60,7 +60,9 @@ const char* expected_text(ParamType t) {
   return "?";
 }
 
-bool is_number(const toml::node& n) { return n.is_floating_point() || n.is_integer(); }
+bool is_number(const toml::node& n) {
+  return n.is_floating_point() || n.is_integer();
+}
 
 // Range check of one number; returns "" if fine, else the reason.
 std::string range_problem(const ParamSpec& spec, double v) {
@@ -108,7 +110,8 @@ class Validator {
         if (in.contains(spec.name)) continue;
         if (spec.required) {
           std::string msg = "missing required key '" + dotted(path, spec.name) + "'";
-          if (!spec.doc.empty()) msg += " (" + spec.doc + (spec.unit.empty() || spec.unit == "1" ? "" : ", " + spec.unit) + ")";
+          if (!spec.doc.empty())
+            msg += " (" + spec.doc + (spec.unit.empty() || spec.unit == "1" ? "" : ", " + spec.unit) + ")";
           ctx_.diag.error(pos_of(in.source(), ctx_.file), msg);
         } else if (spec.type == ParamType::Table && spec.auto_create && spec.nested) {
           toml::table empty;
@@ -138,8 +141,8 @@ class Validator {
       if (disc.default_variant) {
         variant = *disc.default_variant;
       } else {
-        ctx_.diag.error(pos_of(in.source(), ctx_.file),
-                        "missing required key '" + key_path + "' (" + disc.doc + "; one of: " + join(names, ", ") + ")");
+        ctx_.diag.error(pos_of(in.source(), ctx_.file), "missing required key '" + key_path + "' (" + disc.doc +
+                                                            "; one of: " + join(names, ", ") + ")");
         return false;
       }
     } else if (!sel->is_string()) {
@@ -228,7 +231,8 @@ class Validator {
         if (!arr) return type_error(node, spec, key_path);
         const std::size_t want = spec.type == ParamType::Vec2 ? 2 : spec.length.value_or(0);
         if (want && arr->size() != want) {
-          return bad(node, key_path, "expected " + std::to_string(want) + " numbers, got " + std::to_string(arr->size()));
+          return bad(node, key_path,
+                     "expected " + std::to_string(want) + " numbers, got " + std::to_string(arr->size()));
         }
         toml::array values;
         for (const auto& e : *arr) {

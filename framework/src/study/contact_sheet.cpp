@@ -84,7 +84,9 @@ void place(RgbImage& sheet, const Picture& pic, int x0, int y0, double s) {
 }
 
 // Distance between the baselines of wrapped label lines.
-int line_height(int size) { return static_cast<int>(std::lround(1.3 * size)); }
+int line_height(int size) {
+  return static_cast<int>(std::lround(1.3 * size));
+}
 
 }  // namespace
 
@@ -94,7 +96,9 @@ int sheet_cell_width(int columns, int picture_width) {
   return std::max(320, std::min({720, want, fit}));
 }
 
-int sheet_label_size(int cell_width) { return std::clamp(cell_width / 28, 12, 22); }
+int sheet_label_size(int cell_width) {
+  return std::clamp(cell_width / 28, 12, 22);
+}
 
 std::vector<std::string> wrap_label(const std::string& label, int width, int size, int max_lines) {
   std::vector<std::string> lines;
@@ -183,16 +187,17 @@ int write_contact_sheet(const fs::path& path, const SheetLayout& layout) {
       if (!sub.empty()) sub.append("    ");
       sub.append("columns: ").append(layout.column_heading);
     }
-    sheet.text(width / 2, flip(y + subtitle_h / 2), wrap_label(sub, width - 2 * margin, header_size, 1)[0],
-               header_size, dark, 1, 1);
+    sheet.text(width / 2, flip(y + subtitle_h / 2), wrap_label(sub, width - 2 * margin, header_size, 1)[0], header_size,
+               dark, 1, 1);
     y += subtitle_h;
   }
   const int x_cells = margin + gutter;
   if (header_h > 0) {
     for (int c = 0; c < cols && c < static_cast<int>(layout.column_labels.size()); ++c) {
       const int cx = x_cells + c * (cell_w + gap) + cell_w / 2;
-      sheet.text(cx, flip(y + header_h / 2), wrap_label(layout.column_labels[static_cast<std::size_t>(c)], cell_w,
-                 header_size, 1)[0], header_size, black, 1, 1);
+      sheet.text(cx, flip(y + header_h / 2),
+                 wrap_label(layout.column_labels[static_cast<std::size_t>(c)], cell_w, header_size, 1)[0], header_size,
+                 black, 1, 1);
     }
     y += header_h;
   }

@@ -1,16 +1,16 @@
 // Plots of study reports, drawn by gnuplot from a data file and a script
 // written next to the picture.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <numeric>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
@@ -175,7 +175,9 @@ std::string write_plot(const fs::path& dir, const PlotRequest& req, const std::s
       if (i) sc.append(", ");
       sc.append(quoted(req.x_categories[i])).append(" ").append(std::to_string(i));
     }
-    sc.append(")\nset xrange [-0.5:").append(format_real(static_cast<double>(req.x_categories.size()) - 0.5)).append("]\n");
+    sc.append(")\nset xrange [-0.5:")
+        .append(format_real(static_cast<double>(req.x_categories.size()) - 0.5))
+        .append("]\n");
   } else if (req.log_x) {
     sc.append("set logscale x\n");
   }
@@ -183,7 +185,15 @@ std::string write_plot(const fs::path& dir, const PlotRequest& req, const std::s
   // A margin around the points on linear axes (log axes round to decades anyway).
   const bool log_x = req.log_x && req.x_categories.empty();
   const std::string mx = log_x ? "0" : "graph 0.03", my = req.log_y ? "0" : "graph 0.05";
-  sc.append("set offsets ").append(mx).append(", ").append(mx).append(", ").append(my).append(", ").append(my).append("\n");
+  sc.append("set offsets ")
+      .append(mx)
+      .append(", ")
+      .append(mx)
+      .append(", ")
+      .append(my)
+      .append(", ")
+      .append(my)
+      .append("\n");
   std::vector<std::string> clauses;
   // Emphasised series last, so they are drawn on top.
   std::vector<std::size_t> order(kept.size());
@@ -194,7 +204,8 @@ std::string write_plot(const fs::path& dir, const PlotRequest& req, const std::s
     std::string c = quoted(dat);
     c.append(" index ").append(std::to_string(k)).append(" using 1:2 ");
     if (s.emphasis) {
-      c.append(s.lines ? "with linespoints lw 2 pt 7 ps 1.7 lc rgb '#d62728'" : "with points pt 7 ps 1.7 lc rgb '#d62728'");
+      c.append(s.lines ? "with linespoints lw 2 pt 7 ps 1.7 lc rgb '#d62728'"
+                       : "with points pt 7 ps 1.7 lc rgb '#d62728'");
     } else {
       c.append(s.lines ? "with linespoints lw 1.5 pt 7 ps 1.1" : "with points pt 7 ps 1.1");
     }
@@ -202,8 +213,9 @@ std::string write_plot(const fs::path& dir, const PlotRequest& req, const std::s
     clauses.push_back(c);
     if (!s.point_labels.empty()) {
       std::string l = quoted(dat);
-      l.append(" index ").append(std::to_string(k)).append(
-          " using 1:2:(stringcolumn(3)) with labels offset char 0.9,0.7 font ',9' notitle");
+      l.append(" index ")
+          .append(std::to_string(k))
+          .append(" using 1:2:(stringcolumn(3)) with labels offset char 0.9,0.7 font ',9' notitle");
       clauses.push_back(l);
     }
   }

@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool completed(const ResultTable& t, std::size_t row) { return t.cell(row, "status") == "completed"; }
+bool completed(const ResultTable& t, std::size_t row) {
+  return t.cell(row, "status") == "completed";
+}
 
 std::string file_stem_word(const std::string& s) {
   std::string out;
@@ -46,7 +48,8 @@ PlotRequest table_plot(const ResultTable& t, const std::string& name, const std:
   if (categorical) {
     for (auto r : rows) {
       const std::string v = t.cell(r, x);
-      if (std::find(p.x_categories.begin(), p.x_categories.end(), v) == p.x_categories.end()) p.x_categories.push_back(v);
+      if (std::find(p.x_categories.begin(), p.x_categories.end(), v) == p.x_categories.end())
+        p.x_categories.push_back(v);
     }
   }
   std::vector<std::string> series_values;
@@ -61,10 +64,10 @@ PlotRequest table_plot(const ResultTable& t, const std::string& name, const std:
       it = series_values.end() - 1;
     }
     PlotSeries& ps = p.series[static_cast<std::size_t>(it - series_values.begin())];
-    const double xv = categorical ? static_cast<double>(std::find(p.x_categories.begin(), p.x_categories.end(),
-                                                                  t.cell(r, x)) -
-                                                        p.x_categories.begin())
-                                  : *t.number(r, x);
+    const double xv = categorical
+                          ? static_cast<double>(std::find(p.x_categories.begin(), p.x_categories.end(), t.cell(r, x)) -
+                                                p.x_categories.begin())
+                          : *t.number(r, x);
     ps.x.push_back(xv);
     ps.y.push_back(*t.number(r, y));
   }
@@ -76,7 +79,9 @@ PlotRequest table_plot(const ResultTable& t, const std::string& name, const std:
   return p;
 }
 
-std::string percent(double v) { return format_sig(100.0 * v, 3) + " %"; }
+std::string percent(double v) {
+  return format_sig(100.0 * v, 3) + " %";
+}
 
 // Compare mode, one row per value of color_by: the range of the model
 // error and of the discretisation error over its cases, and the median of
@@ -94,9 +99,10 @@ std::string by_key_markdown(const Study& study, const ResultTable& t) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     return *lo == *hi ? text(*lo) : text(*lo) + " to " + text(*hi);
   };
-  std::string md = "\n## By " + study.color_by + "\n\n| " + study.color_by +
-                   " | cases | error against the material (field_rel_l2) | discretisation error | wall_seconds (median) |\n"
-                   "| --- | ---: | ---: | ---: | ---: |\n";
+  std::string md =
+      "\n## By " + study.color_by + "\n\n| " + study.color_by +
+      " | cases | error against the material (field_rel_l2) | discretisation error | wall_seconds (median) |\n"
+      "| --- | ---: | ---: | ---: | ---: |\n";
   for (const auto& v : values) {
     std::vector<double> err, disc, wall;
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -204,9 +210,7 @@ std::string write_sheet(const Study& study, const StudyOutcome& outcome, std::ve
     }
     return label + " " + text;
   };
-  auto cell_of = [&](const StudyCase& c) {
-    return SheetCell{label_of(c), outcome.dir / c.folder / image};
-  };
+  auto cell_of = [&](const StudyCase& c) { return SheetCell{label_of(c), outcome.dir / c.folder / image}; };
   if (!study.sheet.rows.empty() && !study.sheet.columns.empty()) {
     std::vector<std::string> rv, cv;
     for (const auto& c : study.cases) {
@@ -371,12 +375,13 @@ void write_report(const ReportInputs& in, StudyOutcome& outcome) {
   md.append("| | |\n|---|---|\n");
   md.append("| Study file | `").append(study.file).append("` (a copy: [study.toml](study.toml)) |\n");
   md.append("| Base scene | `").append(study.scene).append("` |\n");
-  md.append("| Mode | ").append(study.mode == StudyMode::Compare
-                                     ? "compare: `pdsim compare`, PD against the reference solver"
-                                     : "run: `pdsim run`")
+  md.append("| Mode | ")
+      .append(study.mode == StudyMode::Compare ? "compare: `pdsim compare`, PD against the reference solver"
+                                               : "run: `pdsim run`")
       .append(" |\n");
   std::string cases = std::to_string(n) + ": " + std::to_string(outcome.completed) + " completed";
-  if (outcome.resumed > 0) cases.append(" (").append(std::to_string(outcome.resumed)).append(" kept from an earlier run)");
+  if (outcome.resumed > 0)
+    cases.append(" (").append(std::to_string(outcome.resumed)).append(" kept from an earlier run)");
   if (outcome.failed > 0) cases.append(", ").append(std::to_string(outcome.failed)).append(" failed");
   if (outcome.results.size() < n) {
     cases.append(", ").append(std::to_string(n - outcome.results.size())).append(" not run (interrupted)");
@@ -407,7 +412,8 @@ void write_report(const ReportInputs& in, StudyOutcome& outcome) {
   md.append("\n## Reproduce\n\nThe study (add `--resume` to keep the cases that completed):\n\n```sh\n");
   md.append(study_command(study, in.options, dir)).append("\n```\n\n");
   if (n > 0) {
-    md.append("One case alone, e.g. case 1:\n\n```sh\n").append(case_command(study, study.cases.front(), in.options, dir));
+    md.append("One case alone, e.g. case 1:\n\n```sh\n")
+        .append(case_command(study, study.cases.front(), in.options, dir));
     md.append("\n```\n\n<details><summary>Every case's command</summary>\n\n```sh\n");
     for (const auto& c : study.cases) md.append(case_command(study, c, in.options, dir)).append("\n");
     md.append("```\n\n</details>\n");
@@ -434,7 +440,8 @@ void write_report(const ReportInputs& in, StudyOutcome& outcome) {
     }
     const auto front = pareto_front(secs, errs);
     if (!front.empty()) {
-      md.append("\n## Speed against error\n\nThe Pareto-optimal runs (no other run is both as fast and as accurate):\n\n");
+      md.append(
+          "\n## Speed against error\n\nThe Pareto-optimal runs (no other run is both as fast and as accurate):\n\n");
       md.append("| case | name | wall_seconds | field_rel_l2 |\n| ---: | --- | ---: | ---: |\n");
       for (auto i : front) {
         md.append("| ").append(t.cell(rows[i], "case")).append(" | ").append(t.cell(rows[i], "name")).append(" | ");

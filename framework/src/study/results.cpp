@@ -171,7 +171,8 @@ std::optional<double> ResultTable::number(std::size_t row, const std::string& na
 ResultTable results_table(const Study& study, const std::vector<CaseResult>& results,
                           const std::map<std::string, std::string>& base_values) {
   auto any = [&](const std::string& column) {
-    return std::any_of(results.begin(), results.end(), [&](const CaseResult& r) { return r.metrics.count(column) > 0; });
+    return std::any_of(results.begin(), results.end(),
+                       [&](const CaseResult& r) { return r.metrics.count(column) > 0; });
   };
   ResultTable t;
   t.columns = {"case", "name"};
@@ -211,10 +212,10 @@ ResultTable results_table(const Study& study, const std::vector<CaseResult>& res
     t.columns.emplace_back("dofs");
   }
   if (any("crack.length")) {
-    for (const char* c : {"max_damage", "crack.initiation_time", "crack.average_speed", "crack.length",
-                          "crack.intergranular_fraction", "crack.link_up_time", "crack.separate_pieces",
-                          "crack.path_deviation", "crack.boundary_misorientation_zone",
-                          "crack.boundary_misorientation_cracked"}) {
+    for (const char* c :
+         {"max_damage", "crack.initiation_time", "crack.average_speed", "crack.length", "crack.intergranular_fraction",
+          "crack.link_up_time", "crack.separate_pieces", "crack.path_deviation", "crack.boundary_misorientation_zone",
+          "crack.boundary_misorientation_cracked"}) {
       t.columns.emplace_back(c);
     }
   }

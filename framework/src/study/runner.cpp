@@ -235,8 +235,8 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
     const std::string counter = "case " + std::to_string(c.index) + "/" + std::to_string(n) + " " + c.name;
 
     // --resume: a completed run of the same resolved scene stays.
-    const bool same_scene = invalid[i].empty() && !resolved[i].empty() &&
-                            resolved_body(read_file(dir / "resolved.toml")) == resolved[i];
+    const bool same_scene =
+        invalid[i].empty() && !resolved[i].empty() && resolved_body(read_file(dir / "resolved.toml")) == resolved[i];
     if (options.resume && same_scene && summary_status(dir) == "completed" &&
         (study.mode == StudyMode::Run || fs::exists(dir / "compare.json"))) {
       read_case_outputs(dir, r);
@@ -368,7 +368,9 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
     } else {
       line.append(" in ").append(duration_text(r.case_seconds));
       if (const auto m = r.metrics.find("field_rel_l2"); m != r.metrics.end()) {
-        line.append(", field_rel_l2 ").append(format_sig(100.0 * std::strtod(m->second.c_str(), nullptr), 3)).append(" %");
+        line.append(", field_rel_l2 ")
+            .append(format_sig(100.0 * std::strtod(m->second.c_str(), nullptr), 3))
+            .append(" %");
       }
       if (const auto m = r.metrics.find("crack.length"); m != r.metrics.end()) {
         line.append(", crack length ").append(format_sig(std::strtod(m->second.c_str(), nullptr), 3)).append(" m");

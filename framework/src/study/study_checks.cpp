@@ -12,7 +12,9 @@ namespace pdsim {
 namespace {
 
 // The varied keys for a message ("nothing" when none).
-std::string varied_list(const Study& st) { return st.keys.empty() ? std::string("nothing") : join(st.keys, ", "); }
+std::string varied_list(const Study& st) {
+  return st.keys.empty() ? std::string("nothing") : join(st.keys, ", ");
+}
 
 // A column of the results: a varied key, a metric or a probe's error.
 bool known_column(const Study& st, const std::string& c) {
@@ -96,7 +98,8 @@ void check_color_by(const Params& study, Study& st, Diagnostics& diag) {
     return;
   }
   if (std::find(st.keys.begin(), st.keys.end(), st.color_by) == st.keys.end()) {
-    study.error(diag, "color_by", "'" + st.color_by + "' is not a key the study varies (it varies: " + varied_list(st) + ")");
+    study.error(diag, "color_by",
+                "'" + st.color_by + "' is not a key the study varies (it varies: " + varied_list(st) + ")");
   }
 }
 
@@ -119,8 +122,9 @@ void check_plots(Study& st, Diagnostics& diag) {
           msg.append(" (did you mean '").append(near).append("'?)");
         } else {
           msg.append(" (the study varies: ").append(varied_list(st));
-          msg.append("; metrics: wall_seconds, points, bonds, iterations, steps, field_rel_l2, probe.NAME.ux_rel_l2, "
-                     "max_damage, crack.length, ...)");
+          msg.append(
+              "; metrics: wall_seconds, points, bonds, iterations, steps, field_rel_l2, probe.NAME.ux_rel_l2, "
+              "max_damage, crack.length, ...)");
         }
         diag.error(plot.where, msg);
       } else if (st.mode == StudyMode::Run && is_compare_metric(*field)) {

@@ -19,7 +19,8 @@ std::string leaf_word(const std::string& key) {
 
 // A value as a word: strings without their quotes.
 std::string value_word(const std::string& literal) {
-  if (literal.size() >= 2 && literal.front() == '"' && literal.back() == '"') return literal.substr(1, literal.size() - 2);
+  if (literal.size() >= 2 && literal.front() == '"' && literal.back() == '"')
+    return literal.substr(1, literal.size() - 2);
   return literal;
 }
 

@@ -28,7 +28,9 @@ namespace pdsim {
 
 namespace fs = std::filesystem;
 
-const char* study_mode_name(StudyMode mode) { return mode == StudyMode::Compare ? "compare" : "run"; }
+const char* study_mode_name(StudyMode mode) {
+  return mode == StudyMode::Compare ? "compare" : "run";
+}
 
 std::string StudySetting::override_text() const {
   if (unset) return unset_override(key);
@@ -53,20 +55,42 @@ std::string StudyCase::value_of(const std::string& key) const {
 }
 
 const std::vector<std::string>& study_metric_names() {
-  static const std::vector<std::string> names = {
-      "case", "name", "group", "status", "wall_seconds", "wall_seconds_min", "wall_seconds_max", "repeats",
-      "points", "bonds", "iterations", "converged", "residual", "steps", "time", "field_rel_l2", "max_abs_error",
-      "discretisation_rel_l2", "reference_wall_seconds", "dofs", "max_damage", "crack.initiation_time",
-      "crack.average_speed", "crack.length", "crack.intergranular_fraction", "crack.link_up_time",
-      "crack.separate_pieces", "crack.path_deviation", "crack.boundary_misorientation_zone",
-      "crack.boundary_misorientation_cracked"};
+  static const std::vector<std::string> names = {"case",
+                                                 "name",
+                                                 "group",
+                                                 "status",
+                                                 "wall_seconds",
+                                                 "wall_seconds_min",
+                                                 "wall_seconds_max",
+                                                 "repeats",
+                                                 "points",
+                                                 "bonds",
+                                                 "iterations",
+                                                 "converged",
+                                                 "residual",
+                                                 "steps",
+                                                 "time",
+                                                 "field_rel_l2",
+                                                 "max_abs_error",
+                                                 "discretisation_rel_l2",
+                                                 "reference_wall_seconds",
+                                                 "dofs",
+                                                 "max_damage",
+                                                 "crack.initiation_time",
+                                                 "crack.average_speed",
+                                                 "crack.length",
+                                                 "crack.intergranular_fraction",
+                                                 "crack.link_up_time",
+                                                 "crack.separate_pieces",
+                                                 "crack.path_deviation",
+                                                 "crack.boundary_misorientation_zone",
+                                                 "crack.boundary_misorientation_cracked"};
   return names;
 }
 
 bool is_compare_metric(const std::string& column) {
   return column == "field_rel_l2" || column == "max_abs_error" || column == "discretisation_rel_l2" ||
-         column == "reference_wall_seconds" ||
-         column == "dofs" || column.rfind("probe.", 0) == 0;
+         column == "reference_wall_seconds" || column == "dofs" || column.rfind("probe.", 0) == 0;
 }
 
 std::string toml_literal(const toml::node& n) {
@@ -176,8 +200,8 @@ class Parser {
     }
   }
 
-  const toml::node* typed(const toml::table& t, const std::string& path, const std::string& key, bool ok(const toml::node&),
-                          const char* expected) {
+  const toml::node* typed(const toml::table& t, const std::string& path, const std::string& key,
+                          bool ok(const toml::node&), const char* expected) {
     const toml::node* n = t.get(key);
     if (!n) return nullptr;
     if (!ok(*n)) {
@@ -191,7 +215,8 @@ class Parser {
 
   // `repeat = N`: runs per case, 1 to 100.
   void repeat(const toml::table& t, const std::string& path, int& out) {
-    const auto* n = typed(t, path, "repeat", [](const toml::node& x) { return x.is_integer(); }, "an integer");
+    const auto* n = typed(
+        t, path, "repeat", [](const toml::node& x) { return x.is_integer(); }, "an integer");
     if (!n) return;
     const auto v = n->as_integer()->get();
     if (v < 1 || v > 100) {
@@ -204,11 +229,13 @@ class Parser {
   // `unset = ["material.C11", ...]`: scene keys a case removes.
   std::vector<StudySetting> unsets(const toml::table& t, const std::string& path) {
     std::vector<StudySetting> out;
-    const auto* n = typed(t, path, "unset", [](const toml::node& x) { return x.is_array(); }, "an array of keys");
+    const auto* n = typed(
+        t, path, "unset", [](const toml::node& x) { return x.is_array(); }, "an array of keys");
     if (!n) return out;
     for (const auto& e : *n->as_array()) {
       if (!e.is_string()) {
-        error(where(e), "key '" + dotted(path, "unset") + "': expected dotted scene keys (strings), not " + describe(e));
+        error(where(e),
+              "key '" + dotted(path, "unset") + "': expected dotted scene keys (strings), not " + describe(e));
         continue;
       }
       const std::string key = e.as_string()->get();
@@ -219,7 +246,8 @@ class Parser {
   }
 
   bool string(const toml::table& t, const std::string& path, const std::string& key, std::string& out) {
-    const auto* n = typed(t, path, key, [](const toml::node& x) { return x.is_string(); }, "a string");
+    const auto* n = typed(
+        t, path, key, [](const toml::node& x) { return x.is_string(); }, "a string");
     if (!n) return false;
     out = n->as_string()->get();
     return true;
@@ -236,7 +264,8 @@ class Parser {
   }
 
   const toml::table* table(const toml::table& t, const std::string& path, const std::string& key) {
-    const toml::node* n = typed(t, path, key, [](const toml::node& x) { return x.is_table(); }, "a table");
+    const toml::node* n = typed(
+        t, path, key, [](const toml::node& x) { return x.is_table(); }, "a table");
     return n ? n->as_table() : nullptr;
   }
 
@@ -248,8 +277,10 @@ class Parser {
       const std::string seg = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
       if (!is_bare_key(seg)) {
         std::string msg = "key '";
-        msg.append(dotted(path, key)).append("': '").append(key).append(
-            "' is not a dotted scene key (letters, digits, '_' and '-' between dots)");
+        msg.append(dotted(path, key))
+            .append("': '")
+            .append(key)
+            .append("' is not a dotted scene key (letters, digits, '_' and '-' between dots)");
         error(p, msg);
         return false;
       }
@@ -315,7 +346,11 @@ class Parser {
     const toml::array* entries = n.as_array();
     if (!entries || !entries->is_array_of_tables()) {
       std::string msg = "key '";
-      msg.append(path).append("': expected an array of tables ([[").append(path).append("]]), not ").append(describe(n));
+      msg.append(path)
+          .append("': expected an array of tables ([[")
+          .append(path)
+          .append("]]), not ")
+          .append(describe(n));
       error(where(n), msg);
       return axes;
     }
@@ -423,7 +458,11 @@ class Parser {
       } else if (a->size() != n) {
         std::string msg = label;
         msg.append(": linked keys need the same number of values, but '").append(l.key).append("' has ");
-        msg.append(std::to_string(a->size())).append(" and '").append(first->key).append("' has ").append(std::to_string(n));
+        msg.append(std::to_string(a->size()))
+            .append(" and '")
+            .append(first->key)
+            .append("' has ")
+            .append(std::to_string(n));
         error(l.where, msg);
         axis.keys.clear();
         return;
@@ -449,7 +488,8 @@ class Parser {
     if (zip_node) {
       for (auto& a : zip(*zip_node, dotted(path, "zip"))) out.push_back(std::move(a));
     }
-    std::stable_sort(out.begin(), out.end(), [](const StudyAxis& a, const StudyAxis& b) { return before(a.where, b.where); });
+    std::stable_sort(out.begin(), out.end(),
+                     [](const StudyAxis& a, const StudyAxis& b) { return before(a.where, b.where); });
     return out;
   }
 
@@ -473,7 +513,6 @@ class Parser {
   std::string file_;
   Diagnostics& diag_;
 };
-
 
 // The study as the validator resolved it (defaults filled in) beside the
 // file as parsed, which alone keeps the source positions.
@@ -509,7 +548,8 @@ void read_study_section(const StudyTables& tables, Study& st, Diagnostics& diag)
   const Params s = tables.section("study");
   if (!s.valid()) {
     if (!tables.parsed.contains("study")) {
-      diag.error(SourcePos{st.file, 1, 1}, "no [study] table: a study needs at least [study] scene = \"BASE_SCENE.toml\"");
+      diag.error(SourcePos{st.file, 1, 1},
+                 "no [study] table: a study needs at least [study] scene = \"BASE_SCENE.toml\"");
     }
     return;
   }
@@ -623,7 +663,8 @@ Study load_study_text(const std::string& text, const std::string& name, const st
 
   read_study_section(tables, st, diag);
   if (tables.resolved.contains("set")) {
-    for (const auto& l : p.leaves(*root.get_as<toml::table>("set"), "set")) st.fixed.push_back(p.setting(l.key, *l.node));
+    for (const auto& l : p.leaves(*root.get_as<toml::table>("set"), "set"))
+      st.fixed.push_back(p.setting(l.key, *l.node));
   }
   st.axes = p.axes_of(tables.resolved.contains("sweep") ? root.get_as<toml::table>("sweep") : nullptr,
                       tables.resolved.contains("zip") ? root.get("zip") : nullptr, "");

@@ -10,12 +10,17 @@ Schema study_table() {
   s.string("description").with_doc("one line for the report");
   // Not make_required(): a missing scene is named with what it is for.
   s.string("scene").with_doc("the base scene, a path relative to the study file (required)");
-  s.string("mode").one_of({"run", "compare"}, "mode").with_default(std::string("run")).with_doc(
-      "run each case, or compare each with its reference solution");
+  s.string("mode")
+      .one_of({"run", "compare"}, "mode")
+      .with_default(std::string("run"))
+      .with_doc("run each case, or compare each with its reference solution");
   s.string("directory").with_doc("output directory (default: out/<name>, from the working directory)");
   s.string("color_by").with_doc("the varied key that colours the summary plots (default: the first)");
-  s.integer("repeat").at_least(1).at_most(100).with_default(std::int64_t{1}).with_doc(
-      "runs of every case: results from the last, wall time the median of all");
+  s.integer("repeat")
+      .at_least(1)
+      .at_most(100)
+      .with_default(std::int64_t{1})
+      .with_doc("runs of every case: results from the last, wall time the median of all");
   return s;
 }
 

@@ -17,9 +17,13 @@ double median(std::vector<double> v) {
 
 namespace {
 
-bool completed(const ResultTable& t, std::size_t r) { return t.cell(r, "status") == "completed"; }
+bool completed(const ResultTable& t, std::size_t r) {
+  return t.cell(r, "status") == "completed";
+}
 
-std::string case_label(const ResultTable& t, std::size_t r) { return t.cell(r, "case") + " (" + t.cell(r, "name") + ")"; }
+std::string case_label(const ResultTable& t, std::size_t r) {
+  return t.cell(r, "case") + " (" + t.cell(r, "name") + ")";
+}
 
 }  // namespace
 
@@ -50,8 +54,8 @@ std::vector<std::string> timing_notes(const ResultTable& t) {
 }
 
 std::vector<std::string> identical_result_notes(const ResultTable& t) {
-  static const char* const kResults[] = {"field_rel_l2", "max_abs_error", "discretisation_rel_l2", "max_damage",
-                                         "crack.length", "crack.initiation_time"};
+  static const char* const kResults[] = {"field_rel_l2", "max_abs_error", "discretisation_rel_l2",
+                                         "max_damage",   "crack.length",  "crack.initiation_time"};
   auto same = [&](std::size_t a, std::size_t b) {
     int compared = 0;
     for (const char* k : kResults) {
@@ -69,7 +73,7 @@ std::vector<std::string> identical_result_notes(const ResultTable& t) {
     for (std::size_t b = a + 1; b < t.rows.size(); ++b) {
       if (!completed(t, b) || !same(a, b)) continue;
       std::string what = t.column("field_rel_l2") >= 0 ? "field_rel_l2 " + t.cell(a, "field_rel_l2")
-                                                         : "max_damage " + t.cell(a, "max_damage");
+                                                       : "max_damage " + t.cell(a, "max_damage");
       notes.push_back("cases " + case_label(t, a) + " and " + case_label(t, b) + " give identical results (" + what +
                       "): they are the same model here, and their lines in the plots lie on top of each other");
     }

@@ -12,7 +12,7 @@ namespace pdsim {
 // whose slack basis is feasible at the origin: no phase one is needed.
 MaxMinResult maximise_minimum(const std::vector<double>& base, const std::vector<std::vector<double>>& columns) {
   const std::size_t rows = base.size(), K = columns.size();
-  const std::size_t nvar = 1 + 2 * K;  // tau, p_1..p_K, q_1..q_K
+  const std::size_t nvar = 1 + 2 * K;         // tau, p_1..p_K, q_1..q_K
   const std::size_t width = nvar + rows + 1;  // variables, slacks, right-hand side
   const double m0 = *std::min_element(base.begin(), base.end());
   std::vector<double> T((rows + 1) * width, 0.0);

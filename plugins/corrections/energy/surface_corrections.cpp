@@ -97,35 +97,35 @@ class EnergyCorrection final : public SurfaceCorrection {
     const long npoints = static_cast<long>(points.size());
 #pragma omp parallel
     {
-    std::vector<double> W[2] = {std::vector<double>(nterms), std::vector<double>(nterms)};
+      std::vector<double> W[2] = {std::vector<double>(nterms), std::vector<double>(nterms)};
 #pragma omp for schedule(static)
-    for (long p = 0; p < npoints; ++p) {
-      const std::ptrdiff_t k = points[p];
-      const std::size_t gr = in.grain ? static_cast<std::size_t>((*in.grain)[k]) : 0;
-      double theta[2] = {0, 0};
-      for (auto& v : W) std::fill(v.begin(), v.end(), 0.0);
-      for (int o = 0; o < st.size(); ++o) {
-        if (!in.exists(k, o)) continue;
-        const double nx2 = st.nx[o] * st.nx[o], ny2 = st.ny[o] * st.ny[o];
-        const double w = st.weight[o];
-        theta[0] += w * nx2;  // s Lambda = zeta n_x^2 per unit zeta
-        theta[1] += w * ny2;
-        for (std::size_t t = 0; t < nterms; ++t) {
-          const double wl = w * weight[(gr * nterms + t) * st.size() + o] * st.length[o];
-          W[0][t] += wl * nx2 * nx2;  // (|y| - |xi|)^2 / |xi| = zeta^2 |xi| n^4
-          W[1][t] += wl * ny2 * ny2;
+      for (long p = 0; p < npoints; ++p) {
+        const std::ptrdiff_t k = points[p];
+        const std::size_t gr = in.grain ? static_cast<std::size_t>((*in.grain)[k]) : 0;
+        double theta[2] = {0, 0};
+        for (auto& v : W) std::fill(v.begin(), v.end(), 0.0);
+        for (int o = 0; o < st.size(); ++o) {
+          if (!in.exists(k, o)) continue;
+          const double nx2 = st.nx[o] * st.nx[o], ny2 = st.ny[o] * st.ny[o];
+          const double w = st.weight[o];
+          theta[0] += w * nx2;  // s Lambda = zeta n_x^2 per unit zeta
+          theta[1] += w * ny2;
+          for (std::size_t t = 0; t < nterms; ++t) {
+            const double wl = w * weight[(gr * nterms + t) * st.size() + o] * st.length[o];
+            W[0][t] += wl * nx2 * nx2;  // (|y| - |xi|)^2 / |xi| = zeta^2 |xi| n^4
+            W[1][t] += wl * ny2 * ny2;
+          }
+        }
+        for (int a = 0; a < 2; ++a) {
+          if (in.dilatation && theta[a] > 0.0) f.dilatation[a][k] = 1.0 / (in.dilatation_constant * theta[a]);
+          for (std::size_t t = 0; t < nterms; ++t) {
+            const double disc = in.horizon * W[a][t];
+            const double r = ref[(gr * nterms + t) * 2 + a];
+            // A point with no bond of this term keeps factor 1 (nothing to scale).
+            if (disc > 0.0 && r > 0.0) f.terms[a][t][k] = r / disc;
+          }
         }
       }
-      for (int a = 0; a < 2; ++a) {
-        if (in.dilatation && theta[a] > 0.0) f.dilatation[a][k] = 1.0 / (in.dilatation_constant * theta[a]);
-        for (std::size_t t = 0; t < nterms; ++t) {
-          const double disc = in.horizon * W[a][t];
-          const double r = ref[(gr * nterms + t) * 2 + a];
-          // A point with no bond of this term keeps factor 1 (nothing to scale).
-          if (disc > 0.0 && r > 0.0) f.terms[a][t][k] = r / disc;
-        }
-      }
-    }
     }
     return f;
   }
@@ -140,7 +140,8 @@ void register_plugins(Registrar& r) {
   PluginDescriptor e;
   e.kind = PluginKind::SurfaceCorrection;
   e.name = "energy";
-  e.description = "energy method: per-point dilatation and bond factors from uniaxial x and y loadings (theory.md §5.1)";
+  e.description =
+      "energy method: per-point dilatation and bond factors from uniaxial x and y loadings (theory.md §5.1)";
   e.create = [](const PluginArgs&) { return std::make_unique<EnergyCorrection>(); };
   r.add(std::move(e));
   PluginDescriptor n;

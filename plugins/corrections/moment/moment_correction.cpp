@@ -59,7 +59,8 @@ Target grain_target(const CorrectionInput& in, int grain) {
       for (int i = 0; i < kPoints; ++i) {
         const double phi = 2.0 * std::numbers::pi * i / kPoints;
         fourth_moments(std::cos(phi), std::sin(phi), n4);
-        const double beta = radial_integral(in.horizon, [&](double r) { return r * r * in.bond_constant(phi, r, grain, grain, G); });
+        const double beta =
+            radial_integral(in.horizon, [&](double r) { return r * r * in.bond_constant(phi, r, grain, grain, G); });
         for (int m = 0; m < 5; ++m) T[m] += scale * beta * n4[m];
       }
     } else if (in.terms[t].continuum_reference) {

@@ -21,7 +21,9 @@ class PartialVolume final : public VolumeCorrection {
 class NoVolumeCorrection final : public VolumeCorrection {
  public:
   double family_radius(double, double horizon) const override { return horizon; }
-  double factor(double len, double, double horizon) const override { return len <= horizon * (1.0 + 1e-12) ? 1.0 : 0.0; }
+  double factor(double len, double, double horizon) const override {
+    return len <= horizon * (1.0 + 1e-12) ? 1.0 : 0.0;
+  }
 };
 
 void register_plugins(Registrar& r) {

@@ -38,8 +38,10 @@ void register_plugins(Registrar& r) {
   d.kind = PluginKind::Damage;
   d.name = "critical_stretch";
   d.description = "bonds break irreversibly beyond the critical stretch s0 (theory.md §6)";
-  d.schema.real("critical_stretch").with_unit("1").positive().with_doc(
-      "s0 for every bond (default: from the material's fracture toughness, per direction)");
+  d.schema.real("critical_stretch")
+      .with_unit("1")
+      .positive()
+      .with_doc("s0 for every bond (default: from the material's fracture toughness, per direction)");
   d.create = [](const PluginArgs& a) { return std::make_unique<CriticalStretch>(a); };
   r.add(std::move(d));
 }

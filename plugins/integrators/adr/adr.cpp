@@ -123,8 +123,12 @@ void register_plugins(Registrar& r) {
   d.kind = PluginKind::Integrator;
   d.name = "adr";
   d.description = "static solution by adaptive dynamic relaxation (Kilic & Madenci 2010, theory.md §7)";
-  d.schema.real("tolerance").with_unit("1").positive().below(1.0).with_default(1e-8).with_doc(
-      "converged when |residual force| / |applied load| is below this");
+  d.schema.real("tolerance")
+      .with_unit("1")
+      .positive()
+      .below(1.0)
+      .with_default(1e-8)
+      .with_doc("converged when |residual force| / |applied load| is below this");
   d.schema.integer("max_iterations").at_least(1).with_default(std::int64_t{200000}).with_doc("iteration limit");
   add_static_solver_keys(d.schema);
   d.create = [](const PluginArgs& a) { return std::make_unique<Adr>(a); };

@@ -64,8 +64,14 @@ class CgOperator : public Eigen::EigenBase<CgOperator> {
   enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
 
   CgOperator(Model& m, const DofMap& dofs, IntegratorHost& host, long max_iterations)
-      : m_(m), dofs_(dofs), host_(host), max_(max_iterations), ux_(m.grid.cells(), 0.0), uy_(m.grid.cells(), 0.0),
-        fx_(m.grid.cells(), 0.0), fy_(m.grid.cells(), 0.0) {}
+      : m_(m),
+        dofs_(dofs),
+        host_(host),
+        max_(max_iterations),
+        ux_(m.grid.cells(), 0.0),
+        uy_(m.grid.cells(), 0.0),
+        fx_(m.grid.cells(), 0.0),
+        fy_(m.grid.cells(), 0.0) {}
 
   Eigen::Index rows() const { return dofs_.size(); }
   Eigen::Index cols() const { return dofs_.size(); }
@@ -123,11 +129,17 @@ class JacobiPreconditioner {
   void watch_residual(double rhs_norm) { rhs_norm_ = rhs_norm; }
   const double* residual() const { return &residual_; }
   template <typename MatType>
-  JacobiPreconditioner& analyzePattern(const MatType&) { return *this; }
+  JacobiPreconditioner& analyzePattern(const MatType&) {
+    return *this;
+  }
   template <typename MatType>
-  JacobiPreconditioner& factorize(const MatType&) { return *this; }
+  JacobiPreconditioner& factorize(const MatType&) {
+    return *this;
+  }
   template <typename MatType>
-  JacobiPreconditioner& compute(const MatType&) { return *this; }
+  JacobiPreconditioner& compute(const MatType&) {
+    return *this;
+  }
   template <typename Rhs>
   Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const {
     if (rhs_norm_ > 0) residual_ = b.derived().norm() / rhs_norm_;
@@ -234,8 +246,12 @@ void register_plugins(Registrar& r) {
   d.kind = PluginKind::Integrator;
   d.name = "cg_static";
   d.description = "linear statics by matrix-free preconditioned conjugate gradients (theory.md §7), no damage";
-  d.schema.real("tolerance").with_unit("1").positive().below(1.0).with_default(1e-8).with_doc(
-      "converged when |K u - b| / |b| is below this");
+  d.schema.real("tolerance")
+      .with_unit("1")
+      .positive()
+      .below(1.0)
+      .with_default(1e-8)
+      .with_doc("converged when |K u - b| / |b| is below this");
   d.schema.integer("max_iterations").at_least(1).with_default(std::int64_t{20000}).with_doc("iteration limit");
   add_static_solver_keys(d.schema);
   d.create = [](const PluginArgs& a) { return std::make_unique<CgStatic>(a); };

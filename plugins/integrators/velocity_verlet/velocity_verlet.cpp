@@ -100,15 +100,24 @@ void register_plugins(Registrar& r) {
   d.description = "explicit dynamics, velocity Verlet, with the stable step from the lattice (theory.md §7)";
   Schema& s = d.schema;
   s.integer("steps").at_least(0).with_doc("number of time steps (or end_time; exactly one of the two)");
-  s.real("end_time").with_unit("s").positive().with_doc(
-      "simulated time: steps = ceil(end_time / dt); an unset dt is shrunk so that the run ends at end_time");
+  s.real("end_time")
+      .with_unit("s")
+      .positive()
+      .with_doc("simulated time: steps = ceil(end_time / dt); an unset dt is shrunk so that the run ends at end_time");
   s.real("dt").with_unit("s").positive().with_doc("time step (default: safety_factor * stable step)");
-  s.real("safety_factor").with_unit("1").positive().at_most(1.0).with_default(0.8).with_doc(
-      "fraction of the stable step used when dt is unset");
-  s.boolean("allow_unstable").with_default(false).with_doc(
-      "accept a dt above the stable step (studies of instability; blow-ups still stop the run)");
-  s.string("stable_step").one_of({"lanczos", "gershgorin"}).with_default(std::string("lanczos")).with_doc(
-      "estimate of the stable step: Lanczos (sharp) or Gershgorin (safe, smaller)");
+  s.real("safety_factor")
+      .with_unit("1")
+      .positive()
+      .at_most(1.0)
+      .with_default(0.8)
+      .with_doc("fraction of the stable step used when dt is unset");
+  s.boolean("allow_unstable")
+      .with_default(false)
+      .with_doc("accept a dt above the stable step (studies of instability; blow-ups still stop the run)");
+  s.string("stable_step")
+      .one_of({"lanczos", "gershgorin"})
+      .with_default(std::string("lanczos"))
+      .with_doc("estimate of the stable step: Lanczos (sharp) or Gershgorin (safe, smaller)");
   d.check = [](const PluginArgs& a, Diagnostics& diag) {
     const bool steps = a.params.has("steps"), end = a.params.has("end_time");
     if (steps == end) {

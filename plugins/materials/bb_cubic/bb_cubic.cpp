@@ -52,7 +52,8 @@ std::string c2_message(const CubicCrystal& c) {
          format_sig(3.0 * c.Q.Q12 - c.Q.Q11, 4) +
          " Pa is negative, so the Type-2 constant c2 = 4 (3 Q12 - Q11) / S2 would be negative (theory.md §3.4). "
          "Unlike osb_cubic, whose bond constant can take cubic harmonics (theory.md §3.2), the bond-based "
-         "baseline has no such freedom: its Type-1/Type-2 split fixes c2 by the stiffness. What you can do: use osb_cubic, which has no such restriction, or an orientation without Type-2 "
+         "baseline has no such freedom: its Type-1/Type-2 split fixes c2 by the stiffness. What you can do: use "
+         "osb_cubic, which has no such restriction, or an orientation without Type-2 "
          "bonds on the lattice (then bb_cubic is the isotropic c1 model).";
 }
 
@@ -66,7 +67,9 @@ void check(const PluginArgs& args, Diagnostics& diag) {
   }
   const CubicCrystal c = CubicCrystal::from(p, args.scene);
   if (!check_finite_constants(p, {"C11", "C12", "C44"},
-                              {{"Q11", c.Q.Q11}, {"Q12", c.Q.Q12}, {"Q66", c.Q.Q66},
+                              {{"Q11", c.Q.Q11},
+                               {"Q12", c.Q.Q12},
+                               {"Q66", c.Q.Q66},
                                {"c1", type1_constant(c.Q, args.scene.thickness, args.scene.horizon)}},
                               diag)) {
     return;
@@ -150,7 +153,8 @@ class BbCubic final : public BondBasedMaterial {
     if (without > 0) {
       warnings.push_back("bb_cubic: " + std::to_string(without) + " of " + std::to_string(type2_offsets_.size()) +
                          " grain orientations have no Type-2 bond on this lattice (type2_tolerance " +
-                         format_sig(tol_, 3) + " rad); there the model runs as the isotropic c1 model (theory.md §3.4)");
+                         format_sig(tol_, 3) +
+                         " rad); there the model runs as the isotropic c1 model (theory.md §3.4)");
     }
   }
 
@@ -173,8 +177,12 @@ void register_plugins(Registrar& r) {
   d.name = "bb_cubic";
   d.description = "bond-based cubic baseline with Type-1/Type-2 bonds (De Meo et al.; theory.md §3.4)";
   add_cubic_keys(d.schema);
-  d.schema.real("type2_tolerance").with_unit("rad").at_least(0.0).below(0.785).with_default(1e-6).with_doc(
-      "a bond is Type-2 when psi is within this of pi/4 + k pi/2");
+  d.schema.real("type2_tolerance")
+      .with_unit("rad")
+      .at_least(0.0)
+      .below(0.785)
+      .with_default(1e-6)
+      .with_doc("a bond is Type-2 when psi is within this of pi/4 + k pi/2");
   add_density_key(d.schema);
   add_fracture_keys(d.schema);
   d.check = check;

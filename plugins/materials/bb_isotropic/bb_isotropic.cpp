@@ -55,7 +55,9 @@ void register_plugins(Registrar& r) {
   PluginDescriptor d;
   d.kind = PluginKind::Material;
   d.name = "bb_isotropic";
-  d.description = "isotropic bond-based PD (PMB), Poisson's ratio fixed at 1/3 (stress) or 1/4 (strain); another stated nu warns (theory.md §3.3)";
+  d.description =
+      "isotropic bond-based PD (PMB), Poisson's ratio fixed at 1/3 (stress) or 1/4 (strain); another stated nu warns "
+      "(theory.md §3.3)";
   d.schema = isotropic_bond_based_schema();
   d.check = [](const PluginArgs& a, Diagnostics& diag) { check_isotropic_bond_based(a, "bb_isotropic", diag); };
   d.create = [](const PluginArgs& a) { return std::make_unique<BbIsotropic>(a); };

@@ -25,14 +25,15 @@ int harmonics_setting(const Params& p, Diagnostics& diag) {
     const int K = std::stoi(v);
     if (K >= 1 && K <= kMaxCubicHarmonics) return K;
     p.error(diag, "harmonics",
-            "harmonics = \"" + v + "\": K must be 1 to " + std::to_string(kMaxCubicHarmonics) +
-                ". The last term cos(" + std::to_string(4 * kMaxCubicHarmonics) +
+            "harmonics = \"" + v + "\": K must be 1 to " + std::to_string(kMaxCubicHarmonics) + ". The last term cos(" +
+                std::to_string(4 * kMaxCubicHarmonics) +
                 " psi) already turns every 11.25 deg, finer than the directions a horizon of a few lattice "
                 "spacings resolves, and a crystal that needs more is outside what osb_cubic models (theory.md §3.2)");
     return -1;
   }
-  p.error(diag, "harmonics", "harmonics = \"" + v + "\" is not \"auto\", \"off\" or a number of terms \"1\" to \"" +
-                                 std::to_string(kMaxCubicHarmonics) + "\"");
+  p.error(diag, "harmonics",
+          "harmonics = \"" + v + "\" is not \"auto\", \"off\" or a number of terms \"1\" to \"" +
+              std::to_string(kMaxCubicHarmonics) + "\"");
   return -1;
 }
 
@@ -44,16 +45,18 @@ const char* kOtherCrystals =
 // axes (A >= 3) or the diagonals (A <= 1/3).
 bool paper_form_positive(const Params& p, const CubicCrystal& crystal, const CubicBondShape& s, Diagnostics& diag) {
   const double A = crystal.zener(), b0 = s.b1, b45 = s.b1 + 0.25 * s.b2;
-  const std::string what = "What you can do: set harmonics = \"auto\" (the default), which adds cubic harmonics "
-                           "cos(8 psi), ... to b(psi) and leaves the stiffness unchanged, or " +
-                           std::string(kOtherCrystals);
+  const std::string what =
+      "What you can do: set harmonics = \"auto\" (the default), which adds cubic harmonics "
+      "cos(8 psi), ... to b(psi) and leaves the stiffness unchanged, or " +
+      std::string(kOtherCrystals);
   if (!(b0 > 0.0)) {
     p.error(diag, "C44",
             "osb_cubic's paper form (harmonics = \"" + (p.has("harmonics") ? p.string("harmonics") : "off") +
                 "\") cannot represent this crystal: its Zener ratio A = 2 C44 / (C11 - C12) = " + format_sig(A, 4) +
                 " is 3 or more, so the bond constant along the cube axes b(0) = b1 = " + format_sig(b0, 4) +
                 " is not positive (theory.md §3.2). Bonds along [100] would soften under tension and the critical "
-                "stretch of eq. 26 would have no real value. " + what);
+                "stretch of eq. 26 would have no real value. " +
+                what);
     return false;
   }
   if (!(b45 > 0.0)) {
@@ -75,14 +78,16 @@ bool harmonics_positive(const Params& p, const CubicCrystal& crystal, const Cubi
                 "): even K = " + std::to_string(kMaxCubicHarmonics) + " cubic harmonics leave min b / mean b = " +
                 format_sig(ratio, 3) + ", not positive, and K is capped at " + std::to_string(kMaxCubicHarmonics) +
                 " (finer harmonics than cos(32 psi) are not resolved by a family of a few lattice spacings; "
-                "theory.md §3.2). What you can do: " + kOtherCrystals);
+                "theory.md §3.2). What you can do: " +
+                kOtherCrystals);
     return false;
   }
   if (!(s.minimum() > 0.0)) {
     p.error(diag, "harmonics",
-            "with K = " + std::to_string(s.K) + " cubic harmonics the bond constant of this crystal (A = " +
-                format_sig(crystal.zener(), 4) + ") is still not positive in every direction: min b / mean b = " +
-                format_sig(ratio, 3) + " (theory.md §3.2). Use a larger K or harmonics = \"auto\".");
+            "with K = " + std::to_string(s.K) +
+                " cubic harmonics the bond constant of this crystal (A = " + format_sig(crystal.zener(), 4) +
+                ") is still not positive in every direction: min b / mean b = " + format_sig(ratio, 3) +
+                " (theory.md §3.2). Use a larger K or harmonics = \"auto\".");
     return false;
   }
   return true;
@@ -110,8 +115,13 @@ CubicBondShape osb_cubic_shape(const Params& p, const SceneContext& scene, Diagn
   paper.b1 = k.b1;
   paper.b2 = k.b2;
   if (!check_finite_constants(p, {"C11", "C12", "C44"},
-                              {{"Q11", crystal.Q.Q11}, {"Q12", crystal.Q.Q12}, {"Q66", crystal.Q.Q66},
-                               {"A", crystal.zener()}, {"a", k.a}, {"b1", k.b1}, {"b2", k.b2},
+                              {{"Q11", crystal.Q.Q11},
+                               {"Q12", crystal.Q.Q12},
+                               {"Q66", crystal.Q.Q66},
+                               {"A", crystal.zener()},
+                               {"a", k.a},
+                               {"b1", k.b1},
+                               {"b2", k.b2},
                                {"b(45 deg)", k.b1 + 0.25 * k.b2}},
                               diag)) {
     return paper;
@@ -149,11 +159,12 @@ CubicBondShape osb_cubic_shape(const Params& p, const SceneContext& scene, Diagn
       p.error(diag, "C44",
               "the critical stretch of eq. 26 has no real value for this crystal: its denominator, proportional to "
               "b(psi) h delta^4 + 32 a / (9 pi^2) with a = (Q12 - Q66) / 2, is " +
-                  format_sig(low, 4) + " Pa <= 0" + (s.K == 1 ? std::string(" along psi = ") + (axes ? "0" : "45") + " deg" : "") +
-                  " (K = " + std::to_string(s.K) + ", min b = " + format_sig(s.minimum(), 4) + "). The limit is in the " +
-                  (scene.plane == Plane::Stress ? "plane-stress" : "plane-strain") +
-                  " reduced stiffnesses (Q11 = " + format_sig(crystal.Q.Q11, 4) + ", Q12 = " +
-                  format_sig(crystal.Q.Q12, 4) + ", Q66 = " + format_sig(crystal.Q.Q66, 4) +
+                  format_sig(low, 4) + " Pa <= 0" +
+                  (s.K == 1 ? std::string(" along psi = ") + (axes ? "0" : "45") + " deg" : "") +
+                  " (K = " + std::to_string(s.K) + ", min b = " + format_sig(s.minimum(), 4) +
+                  "). The limit is in the " + (scene.plane == Plane::Stress ? "plane-stress" : "plane-strain") +
+                  " reduced stiffnesses (Q11 = " + format_sig(crystal.Q.Q11, 4) +
+                  ", Q12 = " + format_sig(crystal.Q.Q12, 4) + ", Q66 = " + format_sig(crystal.Q.Q66, 4) +
                   " Pa), not in the Zener ratio alone (A = " + format_sig(crystal.zener(), 4) + "): it needs " + need +
                   ". What you can do: a crystal with a smaller C44 against C12, damage.critical_stretch instead of the "
                   "fracture constants, or the elastic run without [damage].");
@@ -163,10 +174,12 @@ CubicBondShape osb_cubic_shape(const Params& p, const SceneContext& scene, Diagn
 }
 
 void add_harmonics_key(Schema& schema) {
-  schema.string("harmonics").with_default(std::string("auto")).with_doc(
-      "higher cubic harmonics cos(8 psi), ... in b(psi) (theory.md §3.2): \"auto\" adds the fewest that give "
-      "min b >= 0.1 mean b (none where the paper's form does), \"off\" is the paper's form, \"1\" to \"8\" a "
-      "number of terms K");
+  schema.string("harmonics")
+      .with_default(std::string("auto"))
+      .with_doc(
+          "higher cubic harmonics cos(8 psi), ... in b(psi) (theory.md §3.2): \"auto\" adds the fewest that give "
+          "min b >= 0.1 mean b (none where the paper's form does), \"off\" is the paper's form, \"1\" to \"8\" a "
+          "number of terms K");
 }
 
 }  // namespace pdsim

@@ -24,8 +24,8 @@ class OsbIsotropic final : public StateBasedMaterial {
     rho_ = p.real("density");
     fracture_ = read_fracture(p);
     const double h = scene_.thickness, delta = scene_.horizon, pi = std::numbers::pi;
-    const double kappa = scene_.plane == Plane::Stress ? E_ / (2.0 * (1.0 - nu_))
-                                                       : E_ / (2.0 * (1.0 + nu_) * (1.0 - 2.0 * nu_));
+    const double kappa =
+        scene_.plane == Plane::Stress ? E_ / (2.0 * (1.0 - nu_)) : E_ / (2.0 * (1.0 + nu_) * (1.0 - 2.0 * nu_));
     const double G = E_ / (2.0 * (1.0 + nu_));
     b_ = 6.0 * G / (pi * h * std::pow(delta, 4));
     set_state_constants(0.5 * (kappa - 2.0 * G), 2.0 / (pi * h * std::pow(delta, 3)), delta);

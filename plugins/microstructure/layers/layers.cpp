@@ -20,7 +20,9 @@ namespace pdsim {
 namespace {
 
 // Coordinate of p along the band normal.
-double along(Vec2 p, bool normal_x) { return normal_x ? p.x : p.y; }
+double along(Vec2 p, bool normal_x) {
+  return normal_x ? p.x : p.y;
+}
 
 class Layers final : public Microstructure {
  public:
@@ -102,8 +104,7 @@ void check(const PluginArgs& args, Diagnostics& diag) {
     msg.append(" or remove interfaces for bands of equal width");
     p.error(diag, "count", msg);
   }
-  if (!std::is_sorted(cuts.begin(), cuts.end()) ||
-      std::adjacent_find(cuts.begin(), cuts.end()) != cuts.end()) {
+  if (!std::is_sorted(cuts.begin(), cuts.end()) || std::adjacent_find(cuts.begin(), cuts.end()) != cuts.end()) {
     p.error(diag, "interfaces", "the interfaces must be strictly increasing");
   }
 }
@@ -114,14 +115,22 @@ void register_plugins(Registrar& r) {
   d.name = "layers";
   d.description = "grains as parallel bands across the body: bicrystals and laminates (theory.md §9)";
   Schema& s = d.schema;
-  s.string("direction").one_of({"x", "y"}).with_default(std::string("x")).with_doc(
-      "normal of the bands: \"x\" stacks them along x (grain boundaries are vertical lines)");
-  s.integer("count").at_least(1).at_most(100000).with_default(std::int64_t{2}).with_doc(
-      "number of bands (grains); 2 is a bicrystal");
-  s.real_list("orientation_deg").with_unit("deg").make_required().with_doc(
-      "crystal orientations, cycled over the bands from the lowest coordinate up");
-  s.real_list("interfaces").with_unit("m").with_doc(
-      "positions of the band boundaries along the normal, increasing (default: bands of equal width)");
+  s.string("direction")
+      .one_of({"x", "y"})
+      .with_default(std::string("x"))
+      .with_doc("normal of the bands: \"x\" stacks them along x (grain boundaries are vertical lines)");
+  s.integer("count")
+      .at_least(1)
+      .at_most(100000)
+      .with_default(std::int64_t{2})
+      .with_doc("number of bands (grains); 2 is a bicrystal");
+  s.real_list("orientation_deg")
+      .with_unit("deg")
+      .make_required()
+      .with_doc("crystal orientations, cycled over the bands from the lowest coordinate up");
+  s.real_list("interfaces")
+      .with_unit("m")
+      .with_doc("positions of the band boundaries along the normal, increasing (default: bands of equal width)");
   d.check = check;
   d.create = [](const PluginArgs& a) { return std::make_unique<Layers>(a); };
   r.add(std::move(d));

@@ -54,7 +54,9 @@ namespace pdsim {
 namespace {
 
 // A 64-bit fixed-point fraction as a double in [0, 1): its top 53 bits.
-double unit_interval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1p-53; }
+double unit_interval(std::uint64_t bits) {
+  return static_cast<double>(bits >> 11) * 0x1p-53;
+}
 
 // std::mt19937_64 for one purpose of one user seed.  The tag separates the
 // streams (shift, orientations), so changing how many numbers one of them
@@ -134,9 +136,10 @@ class VoronoiSobol final : public Microstructure {
       if (in.bounds.contains(p)) body.push_back(p);
     }
     if (body.size() < grains_) {
-      throw InputError(grains_where_ + std::to_string(grains_) + " grains need at least as many body points, the " +
-                       "lattice has " + std::to_string(body.size()) +
-                       "; use fewer grains or a finer lattice (theory.md §9 asks for more than pi m^2 points per grain)");
+      throw InputError(
+          grains_where_ + std::to_string(grains_) + " grains need at least as many body points, the " + "lattice has " +
+          std::to_string(body.size()) +
+          "; use fewer grains or a finer lattice (theory.md §9 asks for more than pi m^2 points per grain)");
     }
     const NearestIndex body_index(body);
     const double half = 0.5 * in.spacing * (1.0 + 1e-9);
@@ -229,8 +232,13 @@ void register_plugins(Registrar& r) {
       .with_length(2)
       .with_default(std::vector<double>{0.0, 90.0})
       .with_doc("[lo, hi]: grain orientations gamma uniform in [lo, hi)");
-  d.schema.integer("seed").with_unit("1").at_least(0).with_default(std::int64_t{1}).with_doc(
-      "random seed: rotates the Sobol seeds (Cranley-Patterson) and draws the orientations; same seed, same grains");
+  d.schema.integer("seed")
+      .with_unit("1")
+      .at_least(0)
+      .with_default(std::int64_t{1})
+      .with_doc(
+          "random seed: rotates the Sobol seeds (Cranley-Patterson) and draws the orientations; same seed, same "
+          "grains");
   d.check = [](const PluginArgs& a, Diagnostics& diag) {
     const auto range = a.params.reals("orientation_range_deg");
     if (range.size() == 2 && !(std::isfinite(range[0]) && std::isfinite(range[1]) && range[0] <= range[1])) {

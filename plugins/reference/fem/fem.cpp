@@ -75,7 +75,9 @@ std::vector<int> face_nodes(const Mesh& mesh, int i, int j, int f) {
   return out;
 }
 
-bool is_material(const Grid& g, int i, int j) { return g.inside(i, j) && g.kind(g.index(i, j)) == PointKind::Material; }
+bool is_material(const Grid& g, int i, int j) {
+  return g.inside(i, j) && g.kind(g.index(i, j)) == PointKind::Material;
+}
 
 // Element stiffness (2 nodes x 2 components, row-major, dof 2a + c) of a
 // square element of side h with in-plane stiffness R and thickness t.
@@ -342,14 +344,25 @@ void register_plugins(Registrar& r) {
   d.kind = PluginKind::Reference;
   d.name = "fem";
   d.description = "static linear elastic FEM on the PD lattice's cells (Q4/Q8/Q9), the reference of pdsim compare";
-  d.schema.integer("order").at_least(1).at_most(2).with_default(std::int64_t{2}).with_doc(
-      "element order: 1 (Q4, bilinear) or 2 (quadratic, see `quadratic`)");
-  d.schema.string("quadratic").one_of({"q8", "q9"}).with_default(std::string("q8")).with_doc(
-      "order 2: q8 serendipity (as CalculiX CPS8) or q9 Lagrange");
-  d.schema.integer("refine").at_least(1).at_most(16).with_default(std::int64_t{1}).with_doc(
-      "elements per lattice cell and direction (r x r elements per cell)");
-  d.schema.string("solver").one_of({"multifrontal", "simplicial"}).with_default(std::string("multifrontal")).with_doc(
-      "linear solver: dense-front Cholesky on a nested dissection of the mesh, or Eigen's SimplicialLDLT (slower)");
+  d.schema.integer("order")
+      .at_least(1)
+      .at_most(2)
+      .with_default(std::int64_t{2})
+      .with_doc("element order: 1 (Q4, bilinear) or 2 (quadratic, see `quadratic`)");
+  d.schema.string("quadratic")
+      .one_of({"q8", "q9"})
+      .with_default(std::string("q8"))
+      .with_doc("order 2: q8 serendipity (as CalculiX CPS8) or q9 Lagrange");
+  d.schema.integer("refine")
+      .at_least(1)
+      .at_most(16)
+      .with_default(std::int64_t{1})
+      .with_doc("elements per lattice cell and direction (r x r elements per cell)");
+  d.schema.string("solver")
+      .one_of({"multifrontal", "simplicial"})
+      .with_default(std::string("multifrontal"))
+      .with_doc(
+          "linear solver: dense-front Cholesky on a nested dissection of the mesh, or Eigen's SimplicialLDLT (slower)");
   d.create = [](const PluginArgs& a) { return std::make_unique<FemReference>(a); };
   r.add(std::move(d));
 }

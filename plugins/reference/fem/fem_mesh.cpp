@@ -219,7 +219,9 @@ class NestedDissection {
 
 }  // namespace
 
-std::vector<DissectionBox> nested_dissection(const Mesh& mesh) { return NestedDissection(mesh).run(); }
+std::vector<DissectionBox> nested_dissection(const Mesh& mesh) {
+  return NestedDissection(mesh).run();
+}
 
 Vec2 evaluate(const Mesh& mesh, const std::vector<double>& u, Vec2 p) {
   int ei = 0, ej = 0;

@@ -58,7 +58,8 @@ class Mesh {
   int elements_x() const { return ex_; }
   int elements_y() const { return ey_; }
   bool element_exists(int ei, int ej) const {
-    return ei >= 0 && ej >= 0 && ei < ex_ && ej < ey_ && grid_.kind(grid_.index(ei / refine_, ej / refine_)) == PointKind::Material;
+    return ei >= 0 && ej >= 0 && ei < ex_ && ej < ey_ &&
+           grid_.kind(grid_.index(ei / refine_, ej / refine_)) == PointKind::Material;
   }
   std::ptrdiff_t cell_of_element(int ei, int ej) const { return grid_.index(ei / refine_, ej / refine_); }
   std::size_t element_count() const { return element_count_; }

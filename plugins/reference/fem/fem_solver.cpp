@@ -78,7 +78,9 @@ class Arena {
     (void)madvise(data_.get(), bytes, MADV_HUGEPAGE);  // only a hint
 #endif
   }
-  double* data() { return data_.get(); }
+  double* data() {
+    return data_.get();
+  }
 
  private:
   struct Free {
@@ -150,8 +152,10 @@ std::vector<double> solve_multifrontal(const LinearSystem& sys, const std::vecto
     Map F(front.data(), m, m);
     F.setZero();
     auto add = [&](int r, int c, double v) {
-      if (r >= c) F(r, c) += v;
-      else F(c, r) += v;
+      if (r >= c)
+        F(r, c) += v;
+      else
+        F(c, r) += v;
     };
     if (box.leaf()) {
       for (int ej = box.f0; ej < box.f1; ++ej) {
@@ -191,7 +195,8 @@ std::vector<double> solve_multifrontal(const LinearSystem& sys, const std::vecto
 
     // Eliminate the own unknowns: L11 L11^T = F11, L21 = F21 L11^-T, and
     // the update F22 - L21 L21^T for the parent.
-    Map L11(factor.data() + f.factor, no, no), L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
+    Map L11(factor.data() + f.factor, no, no),
+        L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
     L11 = F.topLeftCorner(no, no);
     if (no > 0) {
       Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(L11);
@@ -218,7 +223,8 @@ std::vector<double> solve_multifrontal(const LinearSystem& sys, const std::vecto
   for (const Front& f : fronts) {
     const int no = f.count, nb = static_cast<int>(f.boundary.size());
     if (no == 0) continue;
-    const Map L11(factor.data() + f.factor, no, no), L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
+    const Map L11(factor.data() + f.factor, no, no),
+        L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
     Eigen::Map<Eigen::VectorXd> xo(x.data() + f.first, no);
     L11.triangularView<Eigen::Lower>().solveInPlace(xo);
     if (nb == 0) continue;
@@ -229,7 +235,8 @@ std::vector<double> solve_multifrontal(const LinearSystem& sys, const std::vecto
     const Front& f = *it;
     const int no = f.count, nb = static_cast<int>(f.boundary.size());
     if (no == 0) continue;
-    const Map L11(factor.data() + f.factor, no, no), L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
+    const Map L11(factor.data() + f.factor, no, no),
+        L21(factor.data() + f.factor + static_cast<std::size_t>(no) * no, nb, no);
     Eigen::Map<Eigen::VectorXd> xo(x.data() + f.first, no);
     if (nb > 0) {
       xb.resize(nb);
@@ -260,7 +267,8 @@ std::vector<double> solve_simplicial(const LinearSystem& sys, const std::vector<
       for (int r = 0; r < nd; ++r) {
         for (int c = 0; c < nd; ++c) {
           // Free, and in the upper triangle (row <= column).
-          if (rows[r] >= 0 && rows[c] >= rows[r]) triplets.emplace_back(rows[r], rows[c], K[static_cast<std::size_t>(r) * nd + c]);
+          if (rows[r] >= 0 && rows[c] >= rows[r])
+            triplets.emplace_back(rows[r], rows[c], K[static_cast<std::size_t>(r) * nd + c]);
         }
       }
     }

@@ -31,7 +31,8 @@ class FaultyIntegrator final : public pdsim::Integrator {
     const long at = params_.integer("at_step");
     const std::string fault = params_.string("fault");
     const auto point = static_cast<std::size_t>(params_.integer("point"));
-    if (point >= m.points.size()) params_.fail("point", "there are only " + std::to_string(m.points.size()) + " points");
+    if (point >= m.points.size())
+      params_.fail("point", "there are only " + std::to_string(m.points.size()) + " points");
     const std::ptrdiff_t c = m.points[point];
     const pdsim::StableStep stable = host.stable_step();
     const double dt = 0.1 * stable.value();

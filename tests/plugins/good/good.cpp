@@ -65,6 +65,8 @@ void register_plugins(pdsim::Registrar& r) {
 }  // namespace
 
 // Not part of the plugin ABI: read by the tests through dlsym.
-extern "C" __attribute__((visibility("default"))) int pdsim_test_live_objects() { return live_objects.load(); }
+extern "C" __attribute__((visibility("default"))) int pdsim_test_live_objects() {
+  return live_objects.load();
+}
 
 PDSIM_PLUGIN(register_plugins)

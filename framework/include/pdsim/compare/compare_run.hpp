@@ -23,14 +23,13 @@ inline constexpr const char* kDefaultReference = "fem";
 // The scene, with `reference.type = fem` added when it has no [reference]
 // table (so resolved.toml records the reference's defaults too).  Throws
 // InputError.
-Scene load_compare_scene(const std::string& path, const std::vector<std::string>& overrides,
-                         const Registry& registry);
+Scene load_compare_scene(const std::string& path, const std::vector<std::string>& overrides, const Registry& registry);
 
 struct CompareOutcome {
-  int exit_code = 0;        // kExitOk, or the interrupt's exit code (then nothing was compared)
-  bool compared = false;    // compare.json and the pictures are written
-  RunSummary summary;       // of the PD run
-  ComparisonReport report;  // when compared
+  int exit_code = 0;          // kExitOk, or the interrupt's exit code (then nothing was compared)
+  bool compared = false;      // compare.json and the pictures are written
+  RunSummary summary;         // of the PD run
+  ComparisonReport report;    // when compared
   std::filesystem::path dir;  // output directory
   // Warnings that arose after the scene was loaded: the run's own, and one
   // for a PD solver that did not converge.

@@ -12,16 +12,16 @@ namespace pdsim {
 
 struct ComparisonReport {
   std::string scene, scene_file, material;
-  std::string pd_solver;   // [solver] type
+  std::string pd_solver;      // [solver] type
   bool pd_nonlinear = false;  // the PD state includes geometric nonlinearity (adr), the reference does not
-  std::string reference;   // [reference] type
+  std::string reference;      // [reference] type
   std::size_t points = 0, bonds = 0;
-  long iterations = -1;    // PD static solver
+  long iterations = -1;  // PD static solver
   bool converged = false;
   double residual = -1.0;
-  std::size_t dofs = 0;    // reference unknowns
+  std::size_t dofs = 0;  // reference unknowns
   double pd_wall_seconds = 0.0, reference_wall_seconds = 0.0;
-  FieldError field;        // all material points, against the material as the scene states it
+  FieldError field;  // all material points, against the material as the scene states it
   // Against the model's own continuum (Material::stiffness): what the
   // lattice and the horizon cost.  `field` is the model error: the model's
   // continuum (bb_isotropic's fixed nu, an average of a crystal) included.

@@ -20,16 +20,12 @@ struct Diagnostic {
   std::string message;  // already names the dotted key
   // A message without a place is already complete (a plugin check's
   // Params::fail carries its own "file:line:col: ").
-  std::string str() const {
-    return where.file.empty() && where.line <= 0 ? message : where.str() + ": " + message;
-  }
+  std::string str() const { return where.file.empty() && where.line <= 0 ? message : where.str() + ": " + message; }
 };
 
 class Diagnostics {
  public:
-  void error(SourcePos where, std::string message) {
-    errors_.push_back({std::move(where), std::move(message)});
-  }
+  void error(SourcePos where, std::string message) { errors_.push_back({std::move(where), std::move(message)}); }
   void warning(std::string message) { warnings_.push_back(std::move(message)); }
   bool has_errors() const { return !errors_.empty(); }
   const std::vector<Diagnostic>& errors() const { return errors_; }

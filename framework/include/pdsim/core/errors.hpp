@@ -8,9 +8,9 @@ namespace pdsim {
 
 enum ExitCode : int {
   kExitOk = 0,
-  kExitFailure = 1,     // anything else
+  kExitFailure = 1,       // anything else
   kExitInvalidInput = 2,  // scene, override or plugin problem
-  kExitNumerical = 3,   // NaN, Inf, instability
+  kExitNumerical = 3,     // NaN, Inf, instability
   kExitNotConverged = 4,  // a static solver stopped above its tolerance (solver.allow_unconverged = false)
   kExitSigint = 130,
   kExitSigterm = 143,
@@ -25,8 +25,7 @@ enum ExitCode : int {
 class InputError : public std::runtime_error {
  public:
   ~InputError() override;
-  explicit InputError(std::string message)
-      : std::runtime_error(message), messages_{std::move(message)} {}
+  explicit InputError(std::string message) : std::runtime_error(message), messages_{std::move(message)} {}
   explicit InputError(std::vector<std::string> messages)
       : std::runtime_error(messages.empty() ? std::string("invalid input") : messages.front()),
         messages_(std::move(messages)) {}

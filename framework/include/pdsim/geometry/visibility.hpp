@@ -34,8 +34,7 @@ class HiddenBonds {
   bool hidden(std::ptrdiff_t k, int o) const;
   bool visible(std::ptrdiff_t k, int o) const { return !hidden(k, o); }
 
-  friend HiddenBonds find_hidden_bonds(const Body&, const Grid&, const Stencil&,
-                                       const std::vector<std::ptrdiff_t>&);
+  friend HiddenBonds find_hidden_bonds(const Body&, const Grid&, const Stencil&, const std::vector<std::ptrdiff_t>&);
 
  private:
   std::vector<unsigned char> cell_;  // per cell: it has a hidden bond

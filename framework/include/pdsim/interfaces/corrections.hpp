@@ -25,11 +25,11 @@ class VolumeCorrection : public PluginObject {
 struct CorrectionInput {
   const Grid& grid;
   const Stencil& stencil;
-  const std::vector<int>* grain;            // per cell, or null for one grain
-  const std::vector<double>& orientation;   // radians, per grain
+  const std::vector<int>* grain;           // per cell, or null for one grain
+  const std::vector<double>& orientation;  // radians, per grain
   const std::vector<EnergyTerm>& terms;
   bool dilatation = false;
-  double dilatation_constant = 0.0;         // d * delta
+  double dilatation_constant = 0.0;  // d * delta
   double horizon = 0.0;
   double thickness = 0.0;
   // The material's bond constant (Material::bond_constant) with per-term
@@ -57,8 +57,8 @@ struct CorrectionInput {
 // A correction gives either these (the energy method, theory.md §5.1) or
 // per-point angular weights (the moment correction, theory.md §5.2).
 struct PointFactors {
-  std::vector<double> dilatation[2];               // D_alpha, per cell
-  std::vector<std::vector<double>> terms[2];       // S_alpha of term t, per cell
+  std::vector<double> dilatation[2];          // D_alpha, per cell
+  std::vector<std::vector<double>> terms[2];  // S_alpha of term t, per cell
   PointWeights weights;
   // Points whose weights fell back to the scalar rule, and the worst of
   // them: the largest relative moment residual, at that cell.

@@ -14,8 +14,8 @@ class Model;
 // Stable step of explicit dynamics, dt_stable = 2 / sqrt(lambda_max(M^-1 K))
 // (theory.md §7).
 struct StableStep {
-  double lanczos = 0.0;      // 2 / sqrt(lambda_max), lambda_max from Lanczos on M^-1 K
-  double gershgorin = 0.0;   // 2 / sqrt(max row bound / rho): always safe
+  double lanczos = 0.0;     // 2 / sqrt(lambda_max), lambda_max from Lanczos on M^-1 K
+  double gershgorin = 0.0;  // 2 / sqrt(max row bound / rho): always safe
   double value() const { return lanczos > 0.0 ? lanczos : gershgorin; }
 };
 

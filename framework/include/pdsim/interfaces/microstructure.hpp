@@ -17,9 +17,9 @@ struct MicrostructureInput {
 };
 
 struct GrainMap {
-  std::vector<int> grain;             // per input point, in [0, grains)
+  std::vector<int> grain;               // per input point, in [0, grains)
   std::vector<double> orientation_deg;  // per grain
-  std::vector<Vec2> seeds;            // per grain (for reports), may be empty
+  std::vector<Vec2> seeds;              // per grain (for reports), may be empty
 };
 
 class Microstructure : public PluginObject {

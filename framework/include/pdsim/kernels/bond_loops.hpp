@@ -17,9 +17,9 @@
 // a check of the stencil path.
 #include <algorithm>
 #include <array>
-#include <type_traits>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "pdsim/kernels/bond_math.hpp"
 #include "pdsim/kernels/segment_access.hpp"
@@ -76,8 +76,8 @@ inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
   for (int o = 0; o < n; ++o) {
     const OffsetCoefs<Deep> c = offset_coefs<Deep>(b, s, o);
     if constexpr (!Bits) {
-      body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr), static_cast<unsigned char*>(nullptr),
-           0, s.length);
+      body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr),
+           static_cast<unsigned char*>(nullptr), 0, s.length);
     } else {
       // One call over the whole segment; unmasked when every bond of this
       // offset is alive (the common case), else with the unpacked flags.
@@ -104,11 +104,15 @@ inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
 template <class Fn>
 inline void dispatch_segment(const BondSystem& b, const Segment& s, Fn&& fn) {
   if (s.deep) {
-    if (b.has_bond_state) fn.template operator()<true, true>(s);
-    else fn.template operator()<true, false>(s);
+    if (b.has_bond_state)
+      fn.template operator()<true, true>(s);
+    else
+      fn.template operator()<true, false>(s);
   } else {
-    if (b.has_bond_state) fn.template operator()<false, true>(s);
-    else fn.template operator()<false, false>(s);
+    if (b.has_bond_state)
+      fn.template operator()<false, true>(s);
+    else
+      fn.template operator()<false, false>(s);
   }
 }
 

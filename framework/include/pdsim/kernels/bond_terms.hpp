@@ -23,7 +23,9 @@ struct PmbForce {
   using Breaks = ExtensionBeyondCritical;
   FieldView f;
   template <class Bond>
-  [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const { return kinematics(b, i); }
+  [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const {
+    return kinematics(b, i);
+  }
   template <class Bond>
   [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, BondKinematics k) const {
     const double t = b.template ch<Channel::Stiffness>(i) * k.ext * k.inv_y;
@@ -53,7 +55,9 @@ struct PmbEnergy {
   FieldView f;
   double* W;
   template <class Bond>
-  [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const { return kinematics(b, i); }
+  [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const {
+    return kinematics(b, i);
+  }
   template <class Bond>
   [[gnu::always_inline]] std::array<double, 1> operator()(const Bond& b, int i, BondKinematics k) const {
     return {0.25 * b.own(i, b.template ch<Channel::Stiffness>(i)) * k.ext * k.ext};

@@ -103,23 +103,31 @@ struct NoState {};
 
 template <class Term>
 inline constexpr bool kTermBreaks = [] {
-  if constexpr (requires { typename Term::Breaks; }) return !std::is_void_v<typename Term::Breaks>;
-  else return false;
+  if constexpr (requires { typename Term::Breaks; })
+    return !std::is_void_v<typename Term::Breaks>;
+  else
+    return false;
 }();
 
 template <class Term>
 inline constexpr bool kTermEndWeights = [] {
-  if constexpr (requires { Term::kEndWeights; }) return Term::kEndWeights;
-  else return false;
+  if constexpr (requires { Term::kEndWeights; })
+    return Term::kEndWeights;
+  else
+    return false;
 }();
 
 template <class Term, class Bond>
-concept HasState = requires(const Term& t, const Bond& b) { t.state(b, 0); };
+concept HasState = requires(const Term& t, const Bond& b) {
+  t.state(b, 0);
+};
 
 template <class Term, class Bond>
 [[gnu::always_inline]] inline auto term_state(const Term& term, const Bond& b, int i) {
-  if constexpr (HasState<Term, Bond>) return term.state(b, i);
-  else return NoState{};
+  if constexpr (HasState<Term, Bond>)
+    return term.state(b, i);
+  else
+    return NoState{};
 }
 
 // acc[q][i] += r[q] for a live bond, unrolled over q: a loop over the sums
@@ -149,46 +157,48 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   const bool own = kTermEndWeights<Term> && !Deep && !a.bonds.weights.empty();
   const bool damage = kTermBreaks<Term> && Bits && a.damage;
   const Stencil& st = a.bonds.stencil;
-  segment_loop<Deep, Bits>(a.bonds, s, a.alive, [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c, auto tag,
-                                                    const unsigned char* on, unsigned char* over, int first,
-                                                    int last) -> bool {
-    const Term term = segment_term;  // this function's own: its pointers are loop-invariant
-    const double* __restrict uxk = a.fields.ux + s.cell0;
-    const double* __restrict uyk = a.fields.uy + s.cell0;
-    const StencilBonds<Deep> b{stencil_geometry(st, o),
-                               c,
-                               own ? own_energy_share(a.bonds, s, o, lin, share) : nullptr,
-                               s.cell0,
-                               s.cell0 + lin,
-                               uxk,
-                               uyk,
-                               uxk + lin,
-                               uyk + lin};
-    const auto alive = [&](int i) __attribute__((always_inline)) {
-      return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
-    };
-    if constexpr (kTermBreaks<Term>) {
-      if (damage) {
-        using Breaks = typename Term::Breaks;
-        int any = 0;
+  segment_loop<Deep, Bits>(a.bonds, s, a.alive,
+                           [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c, auto tag, const unsigned char* on,
+                               unsigned char* over, int first, int last) -> bool {
+                             const Term term = segment_term;  // this function's own: its pointers are loop-invariant
+                             const double* __restrict uxk = a.fields.ux + s.cell0;
+                             const double* __restrict uyk = a.fields.uy + s.cell0;
+                             const StencilBonds<Deep> b{stencil_geometry(st, o),
+                                                        c,
+                                                        own ? own_energy_share(a.bonds, s, o, lin, share) : nullptr,
+                                                        s.cell0,
+                                                        s.cell0 + lin,
+                                                        uxk,
+                                                        uyk,
+                                                        uxk + lin,
+                                                        uyk + lin};
+                             const auto alive = [&](int i) __attribute__((always_inline)) {
+                               return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
+                             };
+                             if constexpr (kTermBreaks<Term>) {
+                               if (damage) {
+                                 using Breaks = typename Term::Breaks;
+                                 int any = 0;
 #pragma omp simd reduction(| : any)
-        for (int i = first; i < last; ++i) {
-          // The state is made twice and merged by the compiler: a named
-          // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
-          const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
-          any |= static_cast<int>(al & brk);
-          accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
-        }
-        if (!any) return false;
-        for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
-        return true;
-      }
-    }
-    (void)over;
+                                 for (int i = first; i < last; ++i) {
+                                   // The state is made twice and merged by the compiler: a named
+                                   // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
+                                   const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
+                                   any |= static_cast<int>(al & brk);
+                                   accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
+                                 }
+                                 if (!any) return false;
+                                 for (int i = first; i < last; ++i)
+                                   over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
+                                 return true;
+                               }
+                             }
+                             (void)over;
 #pragma omp simd
-    for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
-    return false;
-  });
+                             for (int i = first; i < last; ++i)
+                               accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
+                             return false;
+                           });
   for (int i = 0; i < s.length; ++i) {
     std::array<double, N> sums;
     for (std::size_t q = 0; q < N; ++q) sums[q] = acc[q][i];
@@ -205,8 +215,8 @@ void list_points(const KernelArgs& a, Block block, const Term& shared_term) {
   for (std::size_t p = block.begin; p < block.end; ++p) {
     std::array<double, N> acc{};
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
-      const ListBond b{list_geometry(l, q), a.bonds, q, k, j, a.fields.ux[j] - a.fields.ux[k],
-                       a.fields.uy[j] - a.fields.uy[k]};
+      const ListBond b{
+          list_geometry(l, q), a.bonds, q, k, j, a.fields.ux[j] - a.fields.ux[k], a.fields.uy[j] - a.fields.uy[k]};
       const auto kin = term_state(term, b, 0);
       if constexpr (kTermBreaks<Term>) {
         if (a.damage && on && typename Term::Breaks{}(b, 0, kin)) {
@@ -227,9 +237,8 @@ void for_bonds(const KernelArgs& a, Block block, const Term& term) {
   const BondSystem& b = a.bonds;
   if (b.use_neighbour_list) return list_points(a, block, term);
   for (std::size_t s = block.begin; s < block.end; ++s) {
-    dispatch_segment(b, b.segments[s], [&]<bool Deep, bool Bits>(const Segment& seg) {
-      stencil_segment<Deep, Bits>(a, seg, term);
-    });
+    dispatch_segment(b, b.segments[s],
+                     [&]<bool Deep, bool Bits>(const Segment& seg) { stencil_segment<Deep, Bits>(a, seg, term); });
   }
 }
 

@@ -9,7 +9,9 @@ namespace pdsim::kernels {
 
 // The stored bond constant carries (g_k + g_j) / 2; the energy of point k
 // alone carries g_k: the share of end k is 2 g_k / (g_k + g_j).
-inline double end_share(double gk, double gj) { return 2.0 * gk / (gk + gj); }
+inline double end_share(double gk, double gj) {
+  return 2.0 * gk / (gk + gj);
+}
 
 // The shares of end k for the points of segment s at offset o, written into
 // share and returned.

@@ -35,10 +35,10 @@ struct Segment {
   int length = 0;
   std::ptrdiff_t cell0 = 0;  // grid index of the first point
   bool deep = false;
-  int table = -1;            // deep: coefficient table
-  std::size_t coef = 0;      // shallow: first entry in the per-bond arrays
-  std::size_t bits = 0;      // first word of the alive bits (layout [offset][word])
-  int words = 0;             // ceil(length / 64)
+  int table = -1;        // deep: coefficient table
+  std::size_t coef = 0;  // shallow: first entry in the per-bond arrays
+  std::size_t bits = 0;  // first word of the alive bits (layout [offset][word])
+  int words = 0;         // ceil(length / 64)
 };
 
 inline constexpr int kMaxSegmentLength = 256;
@@ -95,29 +95,29 @@ struct BondCoefficients {
 // The explicit neighbour-list form of the same bonds (lattice.kernel =
 // "neighbour_list", and the path for irregular point sets).
 struct NeighbourList {
-  std::vector<std::ptrdiff_t> point;   // grid index of each listed point
-  std::vector<std::size_t> begin;      // bonds of point p: [begin[p], begin[p+1])
+  std::vector<std::ptrdiff_t> point;  // grid index of each listed point
+  std::vector<std::size_t> begin;     // bonds of point p: [begin[p], begin[p+1])
   std::vector<std::ptrdiff_t> neighbour;
   std::vector<double> xi_x, xi_y, length;
-  std::vector<double> weight;         // w = nu V of the bond (damage index)
+  std::vector<double> weight;             // w = nu V of the bond (damage index)
   std::vector<double> ch[kChannelCount];  // per listed bond, per channel (empty: not held)
-  std::vector<int> offset;            // stencil offset of each listed bond
-  std::vector<std::uint8_t> alive;     // per listed bond (bytes: points of one thread never share one)
+  std::vector<int> offset;                // stencil offset of each listed bond
+  std::vector<std::uint8_t> alive;        // per listed bond (bytes: points of one thread never share one)
   std::size_t bytes() const;
 };
 
 struct BondSystem {
   Stencil stencil;
   std::vector<Segment> segments;
-  ChannelSet channels;                 // the channels held (coef and list)
+  ChannelSet channels;  // the channels held (coef and list)
   BondCoefficients coef;
-  bool has_bond_state = false;         // alive bits exist (damage or pre-cracks)
-  std::vector<std::uint64_t> alive;    // per segment, [segment.bits + offset * words + word]
+  bool has_bond_state = false;       // alive bits exist (damage or pre-cracks)
+  std::vector<std::uint64_t> alive;  // per segment, [segment.bits + offset * words + word]
   bool use_neighbour_list = false;
   NeighbourList list;
-  std::vector<double> family_weight;   // per cell: sum of w over the initial family (theory.md §6)
-  PointWeights weights;                // moment correction (theory.md §5.2), or empty
-  std::size_t bond_count = 0;          // existing bonds, each direction counted
+  std::vector<double> family_weight;  // per cell: sum of w over the initial family (theory.md §6)
+  PointWeights weights;               // moment correction (theory.md §5.2), or empty
+  std::size_t bond_count = 0;         // existing bonds, each direction counted
   std::size_t bond_state_bytes() const;
   std::size_t bond_data_bytes() const;
 };

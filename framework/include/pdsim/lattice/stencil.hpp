@@ -16,8 +16,8 @@ struct Stencil {
   std::vector<std::ptrdiff_t> lin;  // di + dj * stride
   std::vector<double> xi_x, xi_y;   // bond vector xi = x_j - x_k
   std::vector<double> length, inv_length;
-  std::vector<double> nx, ny;       // xi / |xi|
-  std::vector<double> phi;          // atan2(xi_y, xi_x)
+  std::vector<double> nx, ny;  // xi / |xi|
+  std::vector<double> phi;     // atan2(xi_y, xi_x)
   // Angular basis of the moment correction (theory.md §5.2), from n alone so
   // that an offset and its opposite get bitwise the same values (period pi):
   // cos 2phi, sin 2phi, cos 4phi, sin 4phi.
@@ -28,8 +28,8 @@ struct Stencil {
   std::vector<int> canonical;         // o or opposite[o]: the one with dj > 0 (or dj == 0, di > 0)
   int radius = 0;                     // max |di|, |dj|
   double horizon = 0.0;
-  double cell_volume = 0.0;           // dx^2 h
-  double weight_sum = 0.0;            // sum of w over the full stencil
+  double cell_volume = 0.0;  // dx^2 h
+  double weight_sum = 0.0;   // sum of w over the full stencil
 };
 
 class VolumeCorrection;

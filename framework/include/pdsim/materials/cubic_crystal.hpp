@@ -26,6 +26,8 @@ struct CubicCrystal {
 
 // Cross-grain constants (theory.md §3.2, errata E7): the harmonic mean of the two
 // grains' directional values.
-inline double harmonic_mean(double a, double b) { return 2.0 / (1.0 / a + 1.0 / b); }
+inline double harmonic_mean(double a, double b) {
+  return 2.0 / (1.0 / a + 1.0 / b);
+}
 
 }  // namespace pdsim

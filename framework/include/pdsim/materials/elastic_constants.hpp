@@ -18,7 +18,9 @@ Stiffness rotate_cubic(const ReducedStiffness& q, double gamma);
 // 1/E(psi) = s11 + (2 s12 - 2 s11 + s44) sin^2 psi cos^2 psi (paper eq. 17).
 double cubic_directional_modulus(double C11, double C12, double C44, double psi);
 // Zener ratio A = 2 C44 / (C11 - C12).
-inline double zener_ratio(double C11, double C12, double C44) { return 2.0 * C44 / (C11 - C12); }
+inline double zener_ratio(double C11, double C12, double C44) {
+  return 2.0 * C44 / (C11 - C12);
+}
 // sin^2(psi) cos^2(psi), the cubic directional factor (pi/2 periodic).
 double cubic_factor(double psi);
 

@@ -20,8 +20,8 @@ void add_cubic_keys(Schema& s);
 void check_fracture_keys(const Params& material, const SceneContext& ctx, Diagnostics& diag);
 
 struct FractureParameters {
-  std::optional<double> toughness;          // K_Ic, Pa sqrt(m)
-  std::optional<double> energy_release;     // Gc, J/m^2
+  std::optional<double> toughness;       // K_Ic, Pa sqrt(m)
+  std::optional<double> energy_release;  // Gc, J/m^2
   bool given() const { return toughness || energy_release; }
   // Gc for a direction with Young's modulus E (plane stress K^2/E, plane
   // strain K^2 (1 - nu^2)/E with nu the in-plane Poisson ratio).

@@ -20,8 +20,8 @@ struct BoundaryGroup {
   std::vector<std::ptrdiff_t> cells;
   std::optional<Side> side;  // placed by side; empty for a region
   bool constrain_x = false, constrain_y = false;
-  Vec2 velocity{};   // Velocity
-  Vec2 traction{};   // Traction (Pa); acts as body force traction / dx
+  Vec2 velocity{};         // Velocity
+  Vec2 traction{};         // Traction (Pa); acts as body force traction / dx
   double ramp_time = 0.0;  // traction or velocity rises linearly from 0 over this time
   // Work done on the body so far (J): traction work, or the work of the
   // driven layers through their reaction forces.

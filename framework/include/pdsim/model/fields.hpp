@@ -9,14 +9,14 @@
 namespace pdsim {
 
 struct Fields {
-  std::vector<double> ux, uy;    // displacement
-  std::vector<double> vx, vy;    // velocity (dynamics)
-  std::vector<double> fx, fy;    // internal force density (per unit volume)
-  std::vector<double> theta;     // dilatation (state-based models)
+  std::vector<double> ux, uy;  // displacement
+  std::vector<double> vx, vy;  // velocity (dynamics)
+  std::vector<double> fx, fy;  // internal force density (per unit volume)
+  std::vector<double> theta;   // dilatation (state-based models)
   // theta times the point's dilatation weight coefficients (e0, e1, e2) of
   // the moment correction, theory.md §5.2 (state-based models with it only)
   std::vector<double> htheta[3];
-  std::vector<double> bx, by;    // external body force density (tractions)
+  std::vector<double> bx, by;  // external body force density (tractions)
   std::size_t bytes() const;
 };
 

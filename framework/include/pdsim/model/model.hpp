@@ -22,7 +22,7 @@ class Scene;
 class Registry;
 
 struct ModelNeeds {
-  bool velocities = false;   // dynamics
+  bool velocities = false;  // dynamics
 };
 
 class Model {
@@ -33,10 +33,10 @@ class Model {
   SceneContext context;
   Body body;
   Grid grid;
-  std::vector<std::ptrdiff_t> points;   // existing cells, row-major
-  std::vector<int> grain;               // per cell (empty: one grain)
-  std::vector<double> orientation_deg;  // per grain
-  std::vector<Vec2> grain_seeds;        // per grain, when a generator gave them
+  std::vector<std::ptrdiff_t> points;      // existing cells, row-major
+  std::vector<int> grain;                  // per cell (empty: one grain)
+  std::vector<double> orientation_deg;     // per grain
+  std::vector<Vec2> grain_seeds;           // per grain, when a generator gave them
   std::vector<unsigned char> constrained;  // per cell, kConstrainX | kConstrainY
   std::vector<unsigned char> no_fail;      // per cell (empty: none)
   std::vector<BoundaryGroup> boundaries;
@@ -47,9 +47,9 @@ class Model {
   double density = 0.0;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> figures;  // model facts for summary.json
-  std::string correction_name;                 // corrections.surface
-  std::size_t correction_fallback_points = 0;  // moment correction: scalar-rule points (theory.md §5.2)
-  std::vector<unsigned char> correction_fallback;  // per cell (moment correction only)
+  std::string correction_name;                          // corrections.surface
+  std::size_t correction_fallback_points = 0;           // moment correction: scalar-rule points (theory.md §5.2)
+  std::vector<unsigned char> correction_fallback;       // per cell (moment correction only)
   // The continuum a reference solver (pdsim compare) solves, per grain: the
   // physical material as the scene states it, or the model's own continuum;
   // empty: the material's stiffness().  Set by the comparison before a solve.

@@ -11,9 +11,9 @@ namespace pdsim {
 
 struct FieldPicture {
   std::string title;
-  std::string label;     // colour-bar label
+  std::string label;  // colour-bar label
   double vmin = 0.0, vmax = 1.0;
-  bool signed_map = false;  // diverging map around the centre of [vmin, vmax]
+  bool signed_map = false;                // diverging map around the centre of [vmin, vmax]
   int max_width = 900, max_height = 700;  // of the plot area, pixels
 };
 

@@ -32,20 +32,15 @@ class Params {
   Params table(const std::string& key) const;
   std::vector<Params> tables(const std::string& key) const;
 
-  double real_or(const std::string& key, double fallback) const {
-    return has(key) ? real(key) : fallback;
-  }
+  double real_or(const std::string& key, double fallback) const { return has(key) ? real(key) : fallback; }
 
   const std::string& path() const { return path_; }
-  std::string key_path(const std::string& key) const {
-    return path_.empty() ? key : path_ + "." + key;
-  }
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   // Where the key's value (or, if absent, this table) was written.
   SourcePos where(const std::string& key = "") const;
   // Records / throws "where: key 'path.key': message".
   void error(Diagnostics& diag, const std::string& key, const std::string& message) const;
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
-
 
  private:
   friend struct TomlParams;  // params.cpp: the one place that sees the toml++ types

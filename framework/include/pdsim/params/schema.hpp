@@ -15,7 +15,7 @@
 namespace pdsim {
 
 enum class ParamType {
-  Real,        // TOML float or integer
+  Real,  // TOML float or integer
   Integer,
   Boolean,
   String,
@@ -29,8 +29,8 @@ enum class ParamType {
 
 const char* param_type_name(ParamType type);
 
-using DefaultValue = std::variant<std::monostate, double, std::int64_t, bool, std::string,
-                                  std::vector<double>, std::vector<std::string>>;
+using DefaultValue = std::variant<std::monostate, double, std::int64_t, bool, std::string, std::vector<double>,
+                                  std::vector<std::string>>;
 
 class Schema;
 
@@ -43,30 +43,67 @@ struct ParamSpec {
   bool required = false;
   std::optional<double> min, max;  // numeric range (also bounds every list entry)
   bool min_exclusive = false, max_exclusive = false;
-  std::vector<std::string> choices;  // allowed strings (String, StringList)
-  std::string choice_noun;           // "mode": a refusal reads "'x' is not a mode (one of: ...)"
-  std::string plugin_kind;           // String: must name a registered plugin of this kind
-  std::optional<std::size_t> length;  // exact list length
+  std::vector<std::string> choices;      // allowed strings (String, StringList)
+  std::string choice_noun;               // "mode": a refusal reads "'x' is not a mode (one of: ...)"
+  std::string plugin_kind;               // String: must name a registered plugin of this kind
+  std::optional<std::size_t> length;     // exact list length
   std::shared_ptr<const Schema> nested;  // Table / TableArray; none: keys the schema does not know (kept as written)
-  bool auto_create = false;  // Table: created with its defaults when absent
+  bool auto_create = false;              // Table: created with its defaults when absent
 
   // Fluent set-up, so declarations read like a table.
-  ParamSpec& with_unit(std::string u) { unit = std::move(u); return *this; }
-  ParamSpec& with_doc(std::string d) { doc = std::move(d); return *this; }
-  ParamSpec& with_default(DefaultValue v) { default_value = std::move(v); return *this; }
-  ParamSpec& make_required() { required = true; return *this; }
-  ParamSpec& at_least(double v) { min = v; min_exclusive = false; return *this; }
-  ParamSpec& above(double v) { min = v; min_exclusive = true; return *this; }
-  ParamSpec& at_most(double v) { max = v; max_exclusive = false; return *this; }
-  ParamSpec& below(double v) { max = v; max_exclusive = true; return *this; }
+  ParamSpec& with_unit(std::string u) {
+    unit = std::move(u);
+    return *this;
+  }
+  ParamSpec& with_doc(std::string d) {
+    doc = std::move(d);
+    return *this;
+  }
+  ParamSpec& with_default(DefaultValue v) {
+    default_value = std::move(v);
+    return *this;
+  }
+  ParamSpec& make_required() {
+    required = true;
+    return *this;
+  }
+  ParamSpec& at_least(double v) {
+    min = v;
+    min_exclusive = false;
+    return *this;
+  }
+  ParamSpec& above(double v) {
+    min = v;
+    min_exclusive = true;
+    return *this;
+  }
+  ParamSpec& at_most(double v) {
+    max = v;
+    max_exclusive = false;
+    return *this;
+  }
+  ParamSpec& below(double v) {
+    max = v;
+    max_exclusive = true;
+    return *this;
+  }
   ParamSpec& positive() { return above(0.0); }
-  ParamSpec& one_of(std::vector<std::string> c) { choices = std::move(c); return *this; }
+  ParamSpec& one_of(std::vector<std::string> c) {
+    choices = std::move(c);
+    return *this;
+  }
   ParamSpec& one_of(std::vector<std::string> c, std::string noun) {
     choice_noun = std::move(noun);
     return one_of(std::move(c));
   }
-  ParamSpec& naming_plugin(std::string kind) { plugin_kind = std::move(kind); return *this; }
-  ParamSpec& with_length(std::size_t n) { length = n; return *this; }
+  ParamSpec& naming_plugin(std::string kind) {
+    plugin_kind = std::move(kind);
+    return *this;
+  }
+  ParamSpec& with_length(std::size_t n) {
+    length = n;
+    return *this;
+  }
 
   bool has_default() const { return !std::holds_alternative<std::monostate>(default_value); }
   std::string default_string() const;  // TOML literal of the default, "" if none

@@ -54,18 +54,18 @@ class CrackTracker {
   std::vector<unsigned char> initial_zone_;  // per cell
   std::vector<unsigned char> near_zone_;     // per cell: within 1.5 dx of the zone
   std::vector<Vec2> origins_;
-  std::vector<int> anchor_;                  // per cell: the root whose notch or tip it lies at (-1: none)
+  std::vector<int> anchor_;  // per cell: the root whose notch or tip it lies at (-1: none)
   std::vector<CrackRow> rows_;
   double initiation_time_ = -1.0;
   double boundary_time_ = -1.0;
   double boundary_length_ = 0.0;
   Vec2 first_point_{};
-  std::size_t alive_seen_ = 0;  // alive bonds when the damage was last looked at
-  double last_time_ = 0.0;      // time of the last watched step
-  double step_ = 0.0;           // its step length
-  double link_time_ = -1.0;     // first sample with cracks from two roots joined
+  std::size_t alive_seen_ = 0;                           // alive bonds when the damage was last looked at
+  double last_time_ = 0.0;                               // time of the last watched step
+  double step_ = 0.0;                                    // its step length
+  double link_time_ = -1.0;                              // first sample with cracks from two roots joined
   double pre_link_time_ = -1.0, pre_link_length_ = 0.0;  // the sample before it
-  SeparatePieces separate_{};   // at the last sample
+  SeparatePieces separate_{};                            // at the last sample
   void find_initiation(const Model& model, const std::vector<double>& phi, double t);
   // The connected crack of theory.md §14: per cell, 1 for a cracked point
   // connected to a root or to the initial zone; its length and tip.

@@ -28,7 +28,8 @@ class Progress {
   bool printed_ = false;
   double first_residual_ = -1.0;
   bool due(double fraction, bool done);
-  void print(double fraction, const std::string& counted, const std::string& rate, double left, const std::string& extra);
+  void print(double fraction, const std::string& counted, const std::string& rate, double left,
+             const std::string& extra);
 };
 
 // The share of a converging solve done, log(r0 / r) / log(r0 / tol) in

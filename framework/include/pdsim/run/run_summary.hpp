@@ -14,9 +14,9 @@ struct CrackSummary {
   double intergranular_fraction = 0.0;
   double tip_x = 0.0, tip_y = 0.0;
   std::size_t broken_bonds = 0;
-  double link_up_time = -1.0;      // cracks from two roots joined (-1: never)
-  int separate_pieces = 0;         // microcracks apart from the main crack, at the end
-  double path_deviation = 0.0;     // RMS of the centreline from the straight path through the roots
+  double link_up_time = -1.0;                     // cracks from two roots joined (-1: never)
+  int separate_pieces = 0;                        // microcracks apart from the main crack, at the end
+  double path_deviation = 0.0;                    // RMS of the centreline from the straight path through the roots
   double boundary_misorientation_zone = -1.0;     // mean over the process zone's boundaries (-1: none)
   double boundary_misorientation_cracked = -1.0;  // mean over those the crack runs along (-1: none)
 };
@@ -27,7 +27,7 @@ struct RunSummary {
   std::string status = "running";  // "completed", "interrupted", "failed"
   std::string solver;
   std::string material;
-  std::string surface_correction;           // corrections.surface
+  std::string surface_correction;             // corrections.surface
   long long correction_fallback_points = -1;  // moment correction only (theory.md §5.2)
   std::size_t points = 0;
   std::size_t fictitious_points = 0;

@@ -23,11 +23,11 @@ class CrackTracker;
 class BoundaryConditions;
 
 struct RunOptions {
-  std::string out_dir;       // empty: [output] directory
-  int threads = 0;           // 0: OpenMP default
-  bool quiet = false;        // no progress line
-  bool resume = false;       // continue from the newest checkpoint
-  bool overwrite = false;    // remove an earlier run's outputs first (else such a directory is refused)
+  std::string out_dir;     // empty: [output] directory
+  int threads = 0;         // 0: OpenMP default
+  bool quiet = false;      // no progress line
+  bool resume = false;     // continue from the newest checkpoint
+  bool overwrite = false;  // remove an earlier run's outputs first (else such a directory is refused)
   bool write_outputs = true;
 };
 

@@ -31,10 +31,10 @@ struct BoundarySpec {
   Placement at;
   int layers = 0;  // fictitious layers outside the edge (fixed and velocity; 0 for traction)
   bool constrain_x = false, constrain_y = false;
-  Vec2 velocity{};   // Velocity
-  Vec2 traction{};   // Traction (Pa)
+  Vec2 velocity{};  // Velocity
+  Vec2 traction{};  // Traction (Pa)
   double ramp_time = 0.0;
-  Params source;     // the [[boundary]] entry, for messages with file:line:col
+  Params source;  // the [[boundary]] entry, for messages with file:line:col
   bool by_side() const { return at.side.has_value(); }
 };
 

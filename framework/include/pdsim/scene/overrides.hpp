@@ -16,10 +16,10 @@
 namespace pdsim {
 
 struct Override {
-  std::string key;    // dotted path
-  std::string value;  // TOML literal or bare word
-  std::string text;   // as given, "KEY=VALUE", for messages
-  bool unset = false; // "--unset KEY": remove the key
+  std::string key;     // dotted path
+  std::string value;   // TOML literal or bare word
+  std::string text;    // as given, "KEY=VALUE", for messages
+  bool unset = false;  // "--unset KEY": remove the key
 };
 
 // The text of an unset in an override list: "--unset KEY".

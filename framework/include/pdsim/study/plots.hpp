@@ -13,8 +13,8 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;
   std::vector<std::string> point_labels;  // optional, one per point (drawn next to it)
-  bool lines = true;       // join the points (in order of x)
-  bool emphasis = false;   // drawn larger, on top (e.g. a Pareto front)
+  bool lines = true;                      // join the points (in order of x)
+  bool emphasis = false;                  // drawn larger, on top (e.g. a Pareto front)
 };
 
 struct PlotRequest {

@@ -16,10 +16,10 @@ struct CaseResult {
   int index = 0;
   std::string name, folder;
   std::string status = "pending";  // completed | failed | interrupted
-  std::string failure;  // failed: input | numerical | output | error
-  std::string message;  // failed: the error message(s)
-  bool resumed = false;  // kept from an earlier run (--resume)
-  double case_seconds = 0.0;  // the whole case: loading, run, reference, outputs
+  std::string failure;             // failed: input | numerical | output | error
+  std::string message;             // failed: the error message(s)
+  bool resumed = false;            // kept from an earlier run (--resume)
+  double case_seconds = 0.0;       // the whole case: loading, run, reference, outputs
   // Column -> value: numbers as format_real, booleans true / false; absent
   // where the run has no such value.
   std::map<std::string, std::string> metrics;

@@ -16,13 +16,13 @@ namespace pdsim {
 class Registry;
 
 struct StudyOptions {
-  std::string out;      // output directory; empty: [study] directory
-  int threads = 0;      // per run; 0: OpenMP default
-  bool resume = false;  // keep cases whose folder holds a completed run of the same scene
-  bool verbose = false; // each run's own progress line and warnings
-  std::string program = "pdsim";  // the program named in report.md's commands
+  std::string out;                        // output directory; empty: [study] directory
+  int threads = 0;                        // per run; 0: OpenMP default
+  bool resume = false;                    // keep cases whose folder holds a completed run of the same scene
+  bool verbose = false;                   // each run's own progress line and warnings
+  std::string program = "pdsim";          // the program named in report.md's commands
   std::vector<std::string> command_line;  // the study's own command, for report.md (empty: rebuilt)
-  bool find_gnuplot = true;  // false: no plots (as if gnuplot were missing)
+  bool find_gnuplot = true;               // false: no plots (as if gnuplot were missing)
 };
 
 struct StudyOutcome {
@@ -31,9 +31,9 @@ struct StudyOutcome {
   std::vector<CaseResult> results;  // the cases attempted, in order
   int completed = 0, failed = 0, resumed = 0;
   bool interrupted = false;
-  std::vector<std::string> plots;   // PNG files written, relative to dir
-  std::string sheet;                // the contact sheet, relative to dir ("" if none)
-  std::vector<std::string> notes;   // what the report could not draw, and why
+  std::vector<std::string> plots;  // PNG files written, relative to dir
+  std::string sheet;               // the contact sheet, relative to dir ("" if none)
+  std::vector<std::string> notes;  // what the report could not draw, and why
 };
 
 // Throws InputError when the base scene (with the fixed settings) is

@@ -21,10 +21,10 @@ const char* study_mode_name(StudyMode mode);
 
 // One scene key set to one value.
 struct StudySetting {
-  std::string key;    // dotted scene key, as for --set
-  std::string value;  // TOML literal
-  SourcePos where;    // in the study file, or the --set it came from
-  bool unset = false; // `unset = [...]` of a case, or --unset: remove the key (value empty)
+  std::string key;                    // dotted scene key, as for --set
+  std::string value;                  // TOML literal
+  SourcePos where;                    // in the study file, or the --set it came from
+  bool unset = false;                 // `unset = [...]` of a case, or --unset: remove the key (value empty)
   std::string override_text() const;  // "key=value", or "--unset key"
 };
 
@@ -53,19 +53,19 @@ struct StudyPlot {
 };
 
 struct StudySheet {
-  bool requested = false;      // a [sheet] table is present
-  std::string rows, columns;   // keys that lay the pictures out ("" = in case order)
+  bool requested = false;     // a [sheet] table is present
+  std::string rows, columns;  // keys that lay the pictures out ("" = in case order)
   std::string image = "damage.png";
   SourcePos where;
 };
 
 // One run of the study.
 struct StudyCase {
-  int index = 0;        // 1-based
-  std::string name;     // label: the case's name and its swept values
-  std::string group;    // the [[case]] entry it comes from: its name, or "case N" ("" without [[case]])
-  std::string folder;   // "cases/<index>_<name>", relative to the study directory
-  int repeat = 1;       // runs of this case: results from the last, wall time the median of all
+  int index = 0;       // 1-based
+  std::string name;    // label: the case's name and its swept values
+  std::string group;   // the [[case]] entry it comes from: its name, or "case N" ("" without [[case]])
+  std::string folder;  // "cases/<index>_<name>", relative to the study directory
+  int repeat = 1;      // runs of this case: results from the last, wall time the median of all
   // Applied in this order: [set] and --set, the case's keys, swept values.
   std::vector<StudySetting> settings;
   // The varying keys this case sets, with their values (TOML literals).
@@ -76,16 +76,16 @@ struct StudyCase {
 };
 
 struct Study {
-  std::string file;           // as given
-  std::string text;           // the study file as read
-  std::string name;           // [study] name, default the file's stem
+  std::string file;  // as given
+  std::string text;  // the study file as read
+  std::string name;  // [study] name, default the file's stem
   std::string description;
   std::string scene;          // base scene, as a path from the working directory
   std::string scene_written;  // as written in the study file
   StudyMode mode = StudyMode::Run;
-  std::string directory;      // default output directory
-  int repeat = 1;             // [study] repeat: runs of every case (a case may give its own)
-  std::string color_by;       // [study] color_by: the key that colours the summary plots (default: the first varied key)
+  std::string directory;  // default output directory
+  int repeat = 1;         // [study] repeat: runs of every case (a case may give its own)
+  std::string color_by;   // [study] color_by: the key that colours the summary plots (default: the first varied key)
   std::vector<StudySetting> fixed;  // [set], then the command line's --set
   std::vector<StudyAxis> axes;      // [sweep] keys and [[zip]] groups, in file order
   std::vector<StudyCaseSpec> case_specs;
@@ -105,8 +105,7 @@ inline constexpr std::size_t kMaxStudyCases = 10000;
 Study load_study(const std::string& path, const std::vector<std::string>& overrides = {});
 // The same from text; `name` stands in for the file name (the base scene
 // is found relative to its folder).
-Study load_study_text(const std::string& text, const std::string& name,
-                      const std::vector<std::string>& overrides = {});
+Study load_study_text(const std::string& text, const std::string& name, const std::vector<std::string>& overrides = {});
 
 // The TOML literal of a value node ("1e-07", "4", "\"semicircle\"",
 // "[1e8, 0]"); floats keep a decimal point or exponent.

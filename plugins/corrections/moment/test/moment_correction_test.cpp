@@ -24,7 +24,6 @@ namespace {
 const std::string kS41 = "share/scenes/paper/s41_fe_single_static.toml";
 const std::string kS42 = "share/scenes/paper/s42_fe_poly_static.toml";
 
-
 // ---------------------------------------------------------------------------
 // s41 against CalculiX (CPS8, 200 x 100 elements, nodal values every 0.2 um).
 // The bounds of the moment correction hold at the PD points, where the
@@ -51,19 +50,20 @@ class S41Moment : public ::testing::TestWithParam<S41Case> {};
 
 TEST_P(S41Moment, AgainstCalculix) {
   const S41Case& c = GetParam();
-  StaticRun r = run_static(kS41, {"material.orientation_deg=" + format_real(c.gamma_deg), "solver.type=cg_static",
-                                  "solver.tolerance=1e-10", "corrections.surface=" + c.surface,
-                                  "lattice.spacing=" + format_real(c.spacing),
-                                  "lattice.horizon_factor=" + format_real(c.m)});
+  StaticRun r =
+      run_static(kS41, {"material.orientation_deg=" + format_real(c.gamma_deg), "solver.type=cg_static",
+                        "solver.tolerance=1e-10", "corrections.surface=" + c.surface,
+                        "lattice.spacing=" + format_real(c.spacing), "lattice.horizon_factor=" + format_real(c.m)});
   const PointReference ref = read_reference_csv(source_path(std::string("tests/data/calculix/") + c.csv));
   // At the PD points (CalculiX interpolated on its 0.2 um grid), and at the
   // CalculiX nodes (PD interpolated, extrapolated half a cell to the edges).
   const FieldError at_pd = compare_at_model_points(r.sim->model(), ref);
   const FieldError at_nodes = compare_with_points(r.sim->model(), ref);
   EXPECT_EQ(at_pd.skipped, 0u);
-  std::printf("[ moment   ] s41 %s, gamma %g deg, m = %g, dx = %g: PD against CalculiX %.4f %% at the PD points, "
-              "%.4f %% at the CalculiX nodes\n",
-              c.surface.c_str(), c.gamma_deg, c.m, c.spacing, 100.0 * at_pd.rel_l2, 100.0 * at_nodes.rel_l2);
+  std::printf(
+      "[ moment   ] s41 %s, gamma %g deg, m = %g, dx = %g: PD against CalculiX %.4f %% at the PD points, "
+      "%.4f %% at the CalculiX nodes\n",
+      c.surface.c_str(), c.gamma_deg, c.m, c.spacing, 100.0 * at_pd.rel_l2, 100.0 * at_nodes.rel_l2);
   EXPECT_GE(at_nodes.rel_l2, c.lo);
   EXPECT_LT(c.surface == "moment" ? at_pd.rel_l2 : at_nodes.rel_l2, c.hi);
 }
@@ -82,9 +82,8 @@ INSTANTIATE_TEST_SUITE_P(
 // s42 (20 grains, 240 x 120, m = 6) against the built-in FEM on the same
 // grain map (which matches an independent CalculiX model to 0.005 %).
 TEST(S42Moment, AgainstBuiltInFem) {
-  const CompareOutcome out =
-      compare_in_process(kS42, {"solver.type=cg_static", "solver.tolerance=1e-10", "corrections.surface=moment"},
-                         "s42-moment");
+  const CompareOutcome out = compare_in_process(
+      kS42, {"solver.type=cg_static", "solver.tolerance=1e-10", "corrections.surface=moment"}, "s42-moment");
   ASSERT_TRUE(out.compared);
   std::printf("[ moment   ] s42 240 x 120, m = 6: PD against the built-in FEM %.4f %%\n",
               100.0 * out.report.field.rel_l2);
@@ -140,10 +139,9 @@ class Rollers : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Rollers, UniformStrainWithinHalfAPercent) {
   const bool adr = GetParam() == "adr";
-  InProcessRun r = run_in_process(
-      rollers_scene(adr ? "type = \"adr\"\ntolerance = 1e-9\nmax_iterations = 200000\n"
-                        : "type = \"cg_static\"\ntolerance = 1e-10\n"),
-      {}, 0);
+  InProcessRun r = run_in_process(rollers_scene(adr ? "type = \"adr\"\ntolerance = 1e-9\nmax_iterations = 200000\n"
+                                                    : "type = \"cg_static\"\ntolerance = 1e-10\n"),
+                                  {}, 0);
   ASSERT_EQ(r.code, 0);
   const Model& m = r.model();
   const double P = 100e6, E = 200e9, nu = 0.3;
@@ -247,18 +245,18 @@ TEST_P(MomentDefinite, SmallestEigenvaluePositive) {
   EXPECT_GT(lmin, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenes, MomentDefinite,
-    ::testing::Values(DefiniteCase{"s41_gamma30", kS41, {"material.orientation_deg=30"}},
-                      // Copper (A = 3.21) with the cubic harmonic cos(8 psi) (theory.md §3.2).
-                      DefiniteCase{"s41_copper_gamma30",
-                                   kS41,
-                                   {"material.orientation_deg=30", "material.C11=168.4e9", "material.C12=121.4e9",
-                                    "material.C44=75.4e9", "material.density=8960.0"}},
-                      DefiniteCase{"s42", kS42, {}},
-                      DefiniteCase{"s51_square_notch", "share/scenes/paper/s51_si_notch.toml", {}},
-                      DefiniteCase{"hole_and_precrack", "share/scenes/examples/shapes.toml", {}}),
-    [](const auto& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Scenes, MomentDefinite,
+                         ::testing::Values(DefiniteCase{"s41_gamma30", kS41, {"material.orientation_deg=30"}},
+                                           // Copper (A = 3.21) with the cubic harmonic cos(8 psi) (theory.md §3.2).
+                                           DefiniteCase{"s41_copper_gamma30",
+                                                        kS41,
+                                                        {"material.orientation_deg=30", "material.C11=168.4e9",
+                                                         "material.C12=121.4e9", "material.C44=75.4e9",
+                                                         "material.density=8960.0"}},
+                                           DefiniteCase{"s42", kS42, {}},
+                                           DefiniteCase{"s51_square_notch", "share/scenes/paper/s51_si_notch.toml", {}},
+                                           DefiniteCase{"hole_and_precrack", "share/scenes/examples/shapes.toml", {}}),
+                         [](const auto& info) { return info.param.name; });
 
 // ---------------------------------------------------------------------------
 // Dynamics with the correction: a velocity-driven rotated Fe crystal keeps
@@ -297,7 +295,8 @@ side = "right"
 velocity = [1.0, 0.0]
 [solver]
 type = "velocity_verlet"
-)" + solver + "[output]\nframes = false\nenergy_every = 5\n";
+)" + solver +
+         "[output]\nframes = false\nenergy_every = 5\n";
 }
 
 TEST(MomentDynamics, EnergyIsBalanced) {

@@ -45,7 +45,8 @@ std::string patch_scene(const Material4& mat, double gamma_deg, const std::strin
                         bool surfaces = true) {
   std::string s = R"(
 [scene]
-plane = ")" + plane + R"("
+plane = ")" + plane +
+                  R"("
 thickness = 1.0e-3
 [lattice]
 spacing = 1.0e-3
@@ -123,7 +124,8 @@ double own_continuum_energy(const Model& m, const Strain& e, int grain) {
       for (int o = 0; o < st.size(); ++o) {
         const double nx = st.nx[o], ny = st.ny[o];
         const double s = e.e11 * nx * nx + e.e22 * ny * ny + e.g12 * nx * ny;
-        w += scale * mat.bond_constant(st.phi[st.canonical[o]], st.length[o], grain, grain, G) * st.weight[o] * st.length[o] * s * s;
+        w += scale * mat.bond_constant(st.phi[st.canonical[o]], st.length[o], grain, grain, G) * st.weight[o] *
+             st.length[o] * s * s;
       }
     }
   }
@@ -163,8 +165,7 @@ TEST_P(MomentPatch, PointEnergyExactForEveryHomogeneousStrain) {
     apply_strain(*m, e, {0.015, 0.010});
     std::vector<double> W;
     m->energy_density(W);
-    const double ref_grain[2] = {own_continuum_energy(*m, e, 0),
-                                 pc.grains ? own_continuum_energy(*m, e, 1) : 0.0};
+    const double ref_grain[2] = {own_continuum_energy(*m, e, 0), pc.grains ? own_continuum_energy(*m, e, 1) : 0.0};
     for (auto c : m->points) {
       const double ref = ref_grain[m->grain_of(c)];
       const double err = std::abs(W[c] / ref - 1.0);

@@ -19,7 +19,8 @@ std::string plate(const std::string& material, const std::string& solver) {
          material +
          "[[boundary]]\nname = \"left\"\ntype = \"velocity\"\nside = \"left\"\nvelocity = [-1.0, 0.0]\n"
          "[[boundary]]\nname = \"right\"\ntype = \"velocity\"\nside = \"right\"\nvelocity = [1.0, 0.0]\n"
-         "[solver]\ntype = \"velocity_verlet\"\n" + solver + "[output]\nframes = false\n";
+         "[solver]\ntype = \"velocity_verlet\"\n" +
+         solver + "[output]\nframes = false\n";
 }
 
 const std::string kSteel = "type = \"osb_isotropic\"\nyoungs_modulus = 200e9\npoisson_ratio = 0.3\ndensity = 7800.0\n";

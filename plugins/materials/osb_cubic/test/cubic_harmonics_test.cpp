@@ -39,15 +39,16 @@ const Crystal kFe{"Fe", 231.4, 134.7, 116.4}, kSi{"Si", 165.6, 63.9, 79.5}, kCu{
     kPb{"Pb", 49.5, 42.3, 14.9}, kNa{"Na", 7.59, 6.33, 4.20}, kA20{"A20", 200.0, 100.0, 1000.0};
 
 std::string crystal_keys(const Crystal& c, const std::string& harmonics = "auto") {
-  return "C11 = " + format_real(c.C11 * 1e9) + "\nC12 = " + format_real(c.C12 * 1e9) + "\nC44 = " +
-         format_real(c.C44 * 1e9) + "\ndensity = 8000.0\nfracture_toughness = 1.0e6\nharmonics = \"" + harmonics +
-         "\"\n";
+  return "C11 = " + format_real(c.C11 * 1e9) + "\nC12 = " + format_real(c.C12 * 1e9) +
+         "\nC44 = " + format_real(c.C44 * 1e9) + "\ndensity = 8000.0\nfracture_toughness = 1.0e6\nharmonics = \"" +
+         harmonics + "\"\n";
 }
 
 // A 12 x 12 plate at m = 3 with the moment correction.
 std::string crystal_plate(const Crystal& c, double gamma_deg, const std::string& plane = "stress",
                           const std::string& harmonics = "auto", const std::string& surface = "moment") {
-  return "[scene]\nplane = \"" + plane + "\"\nthickness = 1.0e-4\n[lattice]\nspacing = 1.0e-4\nhorizon_factor = 3.0\n"
+  return "[scene]\nplane = \"" + plane +
+         "\"\nthickness = 1.0e-4\n[lattice]\nspacing = 1.0e-4\nhorizon_factor = 3.0\n"
          "[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [1.2e-3, 1.2e-3]\n[material]\ntype = \"osb_cubic\"\n" +
          crystal_keys(c, harmonics) + "orientation_deg = " + format_real(gamma_deg) + "\n[corrections]\nsurface = \"" +
          surface + "\"\n[solver]\ntype = \"velocity_verlet\"\nsteps = 0\n";
@@ -59,7 +60,9 @@ std::map<std::string, double> figures(const Model& m) {
   return f;
 }
 
-double state_a(const Material& m) { return dynamic_cast<const StateBasedMaterial&>(m).a(); }
+double state_a(const Material& m) {
+  return dynamic_cast<const StateBasedMaterial&>(m).a();
+}
 
 // Bond constant with every energy term uncorrected.
 double uncorrected_b(const Material& m, double phi) {
@@ -161,7 +164,8 @@ TEST(CubicHarmonics, FewestTermsPerCrystal) {
       EXPECT_GE(f["min_b_over_mean_b"], weak ? 0.0 : kHarmonicsMinOverMean) << c.name;
       EXPECT_EQ(m->material->energy_terms().size(), f["harmonics_K"] > 1 ? 3u : 2u) << c.name;
       std::size_t warned = 0;
-      for (const auto& w : m->warnings) warned += w.find("cubic harmonics to keep b(psi) positive") != std::string::npos;
+      for (const auto& w : m->warnings)
+        warned += w.find("cubic harmonics to keep b(psi) positive") != std::string::npos;
       EXPECT_EQ(warned, weak ? 1u : 0u) << c.name << ": a warning where min b < 0.1 mean b";
       const int fewer = static_cast<int>(f["harmonics_K"]) - 1;
       if (fewer >= 2) {
@@ -175,8 +179,8 @@ TEST(CubicHarmonics, FewestTermsPerCrystal) {
       } else if (fewer == 1) {
         // The paper's form, in closed form: min(b1, b1 + b2/4) / (b1 + b2/8)
         // from the reduced stiffness (theory.md §3.2).
-        const ReducedStiffness q = cubic_stiffness(c.C11, c.C12, c.C44,
-                                                   std::string(plane) == "stress" ? Plane::Stress : Plane::Strain);
+        const ReducedStiffness q =
+            cubic_stiffness(c.C11, c.C12, c.C44, std::string(plane) == "stress" ? Plane::Stress : Plane::Strain);
         const double b1 = 3 * (3 * (q.Q11 - q.Q12) - 2 * q.Q66), b2 = 48 * (2 * q.Q66 - (q.Q11 - q.Q12));
         EXPECT_LT(std::min(b1, b1 + b2 / 4) / (b1 + b2 / 8), kHarmonicsMinOverMean) << c.name;
       }
@@ -223,8 +227,8 @@ TEST(CubicHarmonics, StiffnessUnchanged) {
         auto m = model_from_text(crystal_plate(c, g, plane));
         const Stiffness R = rotate_cubic(q, g * std::numbers::pi / 180.0);
         for (const auto& e : patch_strains(1e-3)) {
-          const double w = continuum_pd_energy(*m->material, e, m->context.thickness, m->context.horizon,
-                                               state_a(*m->material));
+          const double w =
+              continuum_pd_energy(*m->material, e, m->context.thickness, m->context.horizon, state_a(*m->material));
           EXPECT_NEAR(w / continuum_energy(R, e), 1.0, 1e-12) << c.name << " " << plane << " " << g;
         }
       }

@@ -20,12 +20,12 @@ class S41Copper : public ::testing::TestWithParam<double> {};
 
 TEST_P(S41Copper, AgainstBuiltInFemWithinHalfAPercent) {
   const double gamma = GetParam();
-  const CompareOutcome out = compare_in_process(
-      "share/scenes/paper/s41_fe_single_static.toml",
-      {"material.C11=168.4e9", "material.C12=121.4e9", "material.C44=75.4e9", "material.density=8960.0",
-       "material.orientation_deg=" + format_real(gamma), "corrections.surface=moment", "solver.type=cg_static",
-       "solver.tolerance=1e-10"},
-      "s41-copper");
+  const CompareOutcome out =
+      compare_in_process("share/scenes/paper/s41_fe_single_static.toml",
+                         {"material.C11=168.4e9", "material.C12=121.4e9", "material.C44=75.4e9",
+                          "material.density=8960.0", "material.orientation_deg=" + format_real(gamma),
+                          "corrections.surface=moment", "solver.type=cg_static", "solver.tolerance=1e-10"},
+                         "s41-copper");
   ASSERT_TRUE(out.compared);
   std::printf("[ harmonics] s41 copper, gamma %g deg, 200 x 100, m = 6: PD against the built-in FEM %.4f %%\n", gamma,
               100.0 * out.report.field.rel_l2);

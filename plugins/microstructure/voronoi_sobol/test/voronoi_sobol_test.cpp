@@ -28,14 +28,14 @@ namespace pdsim::test {
 namespace {
 
 struct SceneOptions {
-  int nx = 100, ny = 50;      // lattice points over the body
-  double dx = 1.0e-5;         // spacing
-  double m = 3.0;             // horizon factor
+  int nx = 100, ny = 50;  // lattice points over the body
+  double dx = 1.0e-5;     // spacing
+  double m = 3.0;         // horizon factor
   long grains = 20;
   long seed = 1;
   double lo = 0.0, hi = 90.0;  // orientation range
-  bool clamp = true;          // three fictitious layers on the left
-  std::string extra;          // appended to the scene text
+  bool clamp = true;           // three fictitious layers on the left
+  std::string extra;           // appended to the scene text
 };
 
 // alpha-Fe (theory.md §11) plate of nx x ny points, osb_cubic, one static step.
@@ -107,7 +107,9 @@ GrainMap generate(const SceneOptions& o, int layers = 3) {
   return Generator(o).plugin->generate(lattice_input(o, layers));
 }
 
-double dist2(Vec2 a, Vec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
+double dist2(Vec2 a, Vec2 b) {
+  return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
+}
 
 // How many points belong to a seed farther than their nearest one, by brute
 // force over all seeds (ties count as nearest).
@@ -165,7 +167,8 @@ double mean_nearest_neighbour_torus(const std::vector<Vec2>& u) {
 
 std::vector<Vec2> normalised(const std::vector<Vec2>& seeds, const Box& box) {
   std::vector<Vec2> u;
-  for (const Vec2& s : seeds) u.push_back({(s.x - box.min.x) / (box.max.x - box.min.x), (s.y - box.min.y) / (box.max.y - box.min.y)});
+  for (const Vec2& s : seeds)
+    u.push_back({(s.x - box.min.x) / (box.max.x - box.min.x), (s.y - box.min.y) / (box.max.y - box.min.y)});
   return u;
 }
 
@@ -246,8 +249,8 @@ TEST(VoronoiSobol, EveryPointBelongsToItsNearestSeed) {
     int nx, ny;
     long grains;
   };
-  for (const Case& c : {Case{150, 75, 7}, Case{150, 75, 300}, Case{20, 20, 100}, Case{20, 20, 200},
-                        Case{20, 20, 300}, Case{20, 20, 400}}) {
+  for (const Case& c : {Case{150, 75, 7}, Case{150, 75, 300}, Case{20, 20, 100}, Case{20, 20, 200}, Case{20, 20, 300},
+                        Case{20, 20, 400}}) {
     SceneOptions o;
     o.nx = c.nx;
     o.ny = c.ny;
@@ -317,8 +320,9 @@ TEST(VoronoiSobol, OrientationsAreUniformInTheRange) {
     D = std::max({D, (i + 1) / n - u[i], u[i] - i / n});
   }
   EXPECT_LT(D, 1.95 / std::sqrt(n)) << "KS statistic " << D;
-  std::printf("1000 orientations in [-45, 45): mean %.3f (bound %.3f), sd %.3f (uniform %.3f), KS D %.4f (bound %.4f)\n",
-              mean, 4.0 * sigma / std::sqrt(n), sd, sigma, D, 1.95 / std::sqrt(n));
+  std::printf(
+      "1000 orientations in [-45, 45): mean %.3f (bound %.3f), sd %.3f (uniform %.3f), KS D %.4f (bound %.4f)\n", mean,
+      4.0 * sigma / std::sqrt(n), sd, sigma, D, 1.95 / std::sqrt(n));
 
   o.grains = 10;
   o.lo = o.hi = 30.0;  // a degenerate range: every grain at 30 deg
@@ -353,9 +357,10 @@ TEST(VoronoiSobol, SobolSeedsAreMoreUniformThanPseudoRandomOnes) {
       best_random_wd2 = std::min(best_random_wd2, wrap_around_discrepancy2(v));
       best_random_nn = std::max(best_random_nn, mean_nearest_neighbour_torus(v));
     }
-    std::printf("seed %ld: WD^2 Sobol %.3e, best of 20 random %.3e, iid expectation %.3e; "
-                "mean NN distance Sobol %.4f, best random %.4f, Poisson %.4f\n",
-                seed, wd2, best_random_wd2, iid_wd2, nn, best_random_nn, poisson_nn);
+    std::printf(
+        "seed %ld: WD^2 Sobol %.3e, best of 20 random %.3e, iid expectation %.3e; "
+        "mean NN distance Sobol %.4f, best random %.4f, Poisson %.4f\n",
+        seed, wd2, best_random_wd2, iid_wd2, nn, best_random_nn, poisson_nn);
     // For random sets the mean NN distance has a standard error of about
     // 0.26 / N (0.00026 here): 10 % above Poisson is six of them.
     EXPECT_LT(wd2, 0.1 * iid_wd2);
@@ -497,7 +502,8 @@ TEST(VoronoiSobol, SummaryReportsGrainsAndWarning) {
   EXPECT_EQ(j.at("grains").get<double>(), 100.0);
   EXPECT_DOUBLE_EQ(j.at("mean_points_per_grain").get<double>(), 1800.0 / 100.0);
   bool warned = false;
-  for (const auto& w : j.at("warnings")) warned |= w.get<std::string>().find("fewer points than a horizon") != std::string::npos;
+  for (const auto& w : j.at("warnings"))
+    warned |= w.get<std::string>().find("fewer points than a horizon") != std::string::npos;
   EXPECT_TRUE(warned) << j.at("warnings").dump();
 }
 

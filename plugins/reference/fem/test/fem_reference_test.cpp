@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "framework/test_helpers.hpp"
 #include "pdsim/compare/field_error.hpp"
 #include "pdsim/core/errors.hpp"
 #include "pdsim/interfaces/reference.hpp"
 #include "pdsim/util/format.hpp"
-#include "framework/test_helpers.hpp"
 #include "support/test_support.hpp"
 
 namespace pdsim::test {
@@ -45,7 +45,9 @@ struct CalculixCase {
   double gamma_deg;
   const char* csv;
 };
-void PrintTo(const CalculixCase& c, std::ostream* os) { *os << "gamma " << c.gamma_deg << " deg, " << c.csv; }
+void PrintTo(const CalculixCase& c, std::ostream* os) {
+  *os << "gamma " << c.gamma_deg << " deg, " << c.csv;
+}
 
 class FemVsCalculix : public ::testing::TestWithParam<CalculixCase> {};
 
@@ -53,10 +55,10 @@ TEST_P(FemVsCalculix, FieldWithinPointThreePercent) {
   const auto& c = GetParam();
   // The FEM does not depend on the horizon; a small one keeps the PD model's
   // set-up (bonds, surface correction) cheap.
-  const Scene scene = load_scene(source_path("share/scenes/paper/s41_fe_single_static.toml"),
-                                 {"material.orientation_deg=" + std::to_string(c.gamma_deg),
-                                  "lattice.horizon_factor=1.5", "reference.type=fem"},
-                                 plugins());
+  const Scene scene = load_scene(
+      source_path("share/scenes/paper/s41_fe_single_static.toml"),
+      {"material.orientation_deg=" + std::to_string(c.gamma_deg), "lattice.horizon_factor=1.5", "reference.type=fem"},
+      plugins());
   Solved s = solve_fem(scene);
   const PointReference ref = read_reference_csv(source_path(std::string("tests/data/calculix/") + c.csv));
   ASSERT_EQ(ref.points.size(), 5151u);  // 101 x 51 nodes every 0.2 um
@@ -91,7 +93,9 @@ TEST_P(FemVsCalculix, FieldWithinPointThreePercent) {
 INSTANTIATE_TEST_SUITE_P(S41, FemVsCalculix,
                          ::testing::Values(CalculixCase{0.0, "fe_single_crystal_g0.csv"},
                                            CalculixCase{30.0, "fe_single_crystal_g30.csv"}),
-                         [](const auto& info) { return "gamma" + std::to_string(static_cast<int>(info.param.gamma_deg)); });
+                         [](const auto& info) {
+                           return "gamma" + std::to_string(static_cast<int>(info.param.gamma_deg));
+                         });
 
 // ---------------------------------------------------------------------------
 // A plate on rollers (u_x = 0 on the left edge, u_y = 0 on the bottom edge)
@@ -106,7 +110,8 @@ constexpr double kE = 200e9, kNu = 0.3, kP = 1.0e8;
 std::string roller_plate(const std::string& plane, const std::string& material, const std::string& notch = "") {
   return R"(
 [scene]
-plane = ")" + plane + R"("
+plane = ")" +
+         plane + R"("
 thickness = 1.0e-3
 [lattice]
 spacing = 1.0e-3
@@ -115,9 +120,11 @@ horizon_factor = 1.5
 shape = "rectangle"
 min = [0.0, 0.0]
 max = [0.012, 0.008]
-)" + notch + R"(
+)" + notch +
+         R"(
 [material]
-)" + material + R"(
+)" + material +
+         R"(
 density = 7800.0
 [[boundary]]
 name = "roller_x"
@@ -172,7 +179,9 @@ struct RollerCase {
   std::string plane, overrides_name;
   std::vector<std::string> overrides;
 };
-void PrintTo(const RollerCase& c, std::ostream* os) { *os << c.plane << " " << c.overrides_name; }
+void PrintTo(const RollerCase& c, std::ostream* os) {
+  *os << c.plane << " " << c.overrides_name;
+}
 
 class FemRollers : public ::testing::TestWithParam<RollerCase> {};
 
@@ -320,7 +329,8 @@ TEST(FemRefuses, VelocityBoundary) {
 
 TEST(FemRefuses, RigidBodyMotion) {
   // Rollers in x only: the plate can slide in y.
-  const Scene sc = scene_from_text(edited(roller_plate("stress", kIsotropic), "components = [\"y\"]", "components = [\"x\"]"));
+  const Scene sc =
+      scene_from_text(edited(roller_plate("stress", kIsotropic), "components = [\"y\"]", "components = [\"x\"]"));
   const auto model = Model::build(sc, plugins(), ModelNeeds{});
   try {
     (void)fem_solver(sc)->solve(*model);

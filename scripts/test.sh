@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The README's second command (and .ci/run): install what is missing, build,
-# and pass every test: the release build (run on a bare copy of the
+# The README's second command (and .ci/run): install what is missing, check
+# the C++ format (scripts/format_check.sh), build, and pass every test: the
+# release build (run on a bare copy of the
 # repository) and the plugin SDK out of tree (scripts/sdk_check.sh), then the
 # address + undefined sanitizer build, then a short
 # bounded fuzz of scene parsing and validation (scripts/fuzz.sh, clang +
@@ -8,6 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
+# One C++ style (.clang-format): fails in a second, before any build.
+scripts/format_check.sh
 jobs="$(nproc)"
 # ctest runs $jobs tests at once: one OpenMP thread each (tests that are
 # about threads set their own count), and threads that sleep rather than

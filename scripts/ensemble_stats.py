@@ -44,9 +44,7 @@ def t975(df):
 
 def _interp(df):
     lo = int(math.floor(df))
-    hi = lo + 1
-    if hi > 30:
-        return t975(df)
+    hi = lo + 1  # df <= 30, so hi <= 30
     w = (1.0 / df - 1.0 / hi) / (1.0 / lo - 1.0 / hi)
     return w * T975[lo - 1] + (1.0 - w) * T975[hi - 1]
 

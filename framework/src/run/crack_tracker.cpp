@@ -104,6 +104,12 @@ void CrackTracker::watch(const Model& m, double t) {
   find_initiation(m, m.damage_index(), t);
 }
 
+// The points lengths are measured from: the roots, or without notch and
+// pre-crack the first cracked point.
+std::vector<Vec2> CrackTracker::measured_from() const {
+  return origins_.empty() ? std::vector<Vec2>{first_point_} : origins_;
+}
+
 // The connected crack: cracked points connected (8 neighbours) to the
 // initial zone or to a root.  Seeds: cracked points within 1.5 dx of a
 // point of the zone or of a root.  The length: the largest distance from a
@@ -114,8 +120,7 @@ void CrackTracker::watch(const Model& m, double t) {
 // the first step on.
 CrackTracker::Connected CrackTracker::connected_crack(const Model& m, const std::vector<double>& phi) const {
   const Grid& g = m.grid;
-  std::vector<Vec2> roots = origins_;
-  if (roots.empty()) roots.push_back(first_point_);
+  const std::vector<Vec2> roots = measured_from();
   Connected out;
   out.cells.assign(g.cells(), 0);
   out.tip = {std::nan(""), std::nan("")};
@@ -240,8 +245,7 @@ void CrackTracker::fill(CrackSummary& s, const Model& m) const {
     const auto phi = m.damage_index();
     const Connected crack = connected_crack(m, phi);
     const Centreline line = crack_centreline(m.grid, crack.cells);
-    std::vector<Vec2> roots = origins_;
-    if (roots.empty()) roots.push_back(first_point_);
+    const std::vector<Vec2> roots = measured_from();
     double ref = 0.0;
     for (const auto& r : roots) ref += line.rows_along_y ? r.x : r.y;
     s.path_deviation = centreline_deviation(line, ref / static_cast<double>(roots.size()));

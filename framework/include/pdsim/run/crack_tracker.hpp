@@ -76,6 +76,7 @@ class CrackTracker {
     bool reached_boundary = false;
   };
   Connected connected_crack(const Model& model, const std::vector<double>& phi) const;
+  std::vector<Vec2> measured_from() const;
   void observe_pieces(const Model& model, const std::vector<double>& phi, double t);
 };
 

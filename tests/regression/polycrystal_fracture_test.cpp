@@ -159,7 +159,7 @@ TEST(PolycrystalFracture, IntergranularShareIsHigherAtGbcHalfOnEverySeed) {
 
 // The audit's complaint: after the two edge cracks link, the old average
 // speed (length at the end over time since initiation) read 1743 m/s at
-// 2 us and 992 m/s at 3 us for one plate.  The speed now ends at the sample
+// 2 us and 992 m/s at 3 us for one plate.  speed_before_link_up ends at the sample
 // before link-up (theory.md §10), so two runs of the same plate that stop at
 // different times after the link-up give bitwise the same speed and link-up
 // time.  The samples are fixed (energy_every = 2) so that both runs see the
@@ -176,11 +176,11 @@ TEST(PolycrystalFracture, SpeedBeforeLinkUpDoesNotDependOnWhenTheRunStops) {
   ASSERT_GE(a.link_up_time, 0.0) << "the two edge cracks must link within 3 us at GBC 1";
   EXPECT_GT(a.link_up_time, a.initiation_time);
   EXPECT_EQ(a.link_up_time, b.link_up_time);
-  EXPECT_EQ(a.average_speed, b.average_speed);
-  EXPECT_GT(a.average_speed, 0.0);
+  EXPECT_EQ(a.speed_before_link_up, b.speed_before_link_up);
+  EXPECT_GT(a.speed_before_link_up, 0.0);
   // Below the shear-wave speed sqrt(C44 / rho) = 3846 m/s of the crystal:
   // a crack's speed, not the jump of joining.
-  EXPECT_LT(a.average_speed, 3846.0);
+  EXPECT_LT(a.speed_before_link_up, 3846.0);
   // The lengths do differ: the crack goes on growing after link-up.
   EXPECT_GE(b.length, a.length);
 }

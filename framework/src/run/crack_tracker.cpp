@@ -222,22 +222,25 @@ void CrackTracker::fill(CrackSummary& s, const Model& m) const {
     s.tip_y = rows_.back().tip_y;
   }
   if (s.initiated && !rows_.empty()) {
-    // The speed ends at the first of: link-up (the sample before it, since
-    // after two cracks join the length jumps and then depends on when the
-    // run stops), reaching the boundary, the end of the run.
+    // A crack that grew between two samples has grown for at least a step:
+    // its speed is never 0 (issue 18, item 6).
+    auto speed = [&](double len, double t_end) {
+      const double span = std::max(t_end - initiation_time_, step_);
+      return len > 0.0 && span > 0.0 ? len / span : 0.0;
+    };
+    // theory.md §10: the length at the end, or when the crack reaches the
+    // boundary.
     double t_end = rows_.back().time, len = s.length;
     if (boundary_time_ >= 0) {
       t_end = boundary_time_;
       len = boundary_length_;
     }
-    if (link_time_ >= 0 && (boundary_time_ < 0 || link_time_ <= boundary_time_)) {
-      t_end = pre_link_time_;
-      len = pre_link_length_;
-    }
-    // A crack that grew between two samples has grown for at least a step:
-    // its speed is never 0 (issue 18, item 6).
-    const double span = std::max(t_end - initiation_time_, step_);
-    s.average_speed = len > 0.0 && span > 0.0 ? len / span : 0.0;
+    s.average_speed = speed(len, t_end);
+    // The same, ended at the sample before cracks from two roots link up if
+    // that comes first: after they join the length jumps, and the average
+    // speed then depends on when the run stops.
+    const bool linked_first = link_time_ >= 0 && (boundary_time_ < 0 || link_time_ <= boundary_time_);
+    s.speed_before_link_up = linked_first ? speed(pre_link_length_, pre_link_time_) : s.average_speed;
   }
   s.link_up_time = link_time_;
   s.separate_pieces = separate_.count;

@@ -49,6 +49,7 @@ std::string summary_json(const RunSummary& s) {
         s.crack.initiated ? nlohmann::ordered_json(s.crack.initiation_time) : nlohmann::ordered_json();
     c["length"] = s.crack.length;
     c["average_speed"] = s.crack.average_speed;
+    c["speed_before_link_up"] = s.crack.speed_before_link_up;
     c["intergranular_fraction"] = s.crack.intergranular_fraction;
     c["broken_bonds"] = s.crack.broken_bonds;
     c["tip"] = {s.crack.tip_x, s.crack.tip_y};

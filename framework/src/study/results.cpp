@@ -126,6 +126,7 @@ bool read_case_outputs(const fs::path& dir, CaseResult& r) {
     take(m, "max_damage", *s, "max_damage");
     take(m, "crack.initiation_time", c, "initiation_time");
     take(m, "crack.average_speed", c, "average_speed");
+    take(m, "crack.speed_before_link_up", c, "speed_before_link_up");
     take(m, "crack.length", c, "length");
     take(m, "crack.intergranular_fraction", c, "intergranular_fraction");
     take(m, "crack.link_up_time", c, "link_up_time");
@@ -214,8 +215,8 @@ ResultTable results_table(const Study& study, const std::vector<CaseResult>& res
   if (any("crack.length")) {
     for (const char* c :
          {"max_damage", "crack.initiation_time", "crack.average_speed", "crack.length", "crack.intergranular_fraction",
-          "crack.link_up_time", "crack.separate_pieces", "crack.path_deviation", "crack.boundary_misorientation_zone",
-          "crack.boundary_misorientation_cracked"}) {
+          "crack.speed_before_link_up", "crack.link_up_time", "crack.separate_pieces", "crack.path_deviation",
+          "crack.boundary_misorientation_zone", "crack.boundary_misorientation_cracked"}) {
       t.columns.emplace_back(c);
     }
   }

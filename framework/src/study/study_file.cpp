@@ -80,6 +80,7 @@ const std::vector<std::string>& study_metric_names() {
                                                  "crack.average_speed",
                                                  "crack.length",
                                                  "crack.intergranular_fraction",
+                                                 "crack.speed_before_link_up",
                                                  "crack.link_up_time",
                                                  "crack.separate_pieces",
                                                  "crack.path_deviation",

@@ -10,10 +10,10 @@
 //   through cracked points of any kind) to a root or to a point of the
 //   initial zone, whatever that point's damage (seeds: cracked points
 //   within 1.5 dx of a root or of a zone point);
-// - average speed: the length at the end, when the crack first reaches
-//   the outer boundary, or at the last sample before cracks from two roots
-//   link up (whichever comes first), over the time since initiation (at
-//   least one step);
+// - average speed: the length at the end, or when the crack first reaches
+//   the outer boundary, over the time since initiation (at least one step);
+//   the speed before link-up ends instead at the last sample before cracks
+//   from two roots link up, when that comes first;
 // - link-up, separate pieces, centreline and the misorientation of the
 //   boundaries in the process zone: crack_analysis.hpp.
 // Initiation is found on the step it happens (watch); the length, the

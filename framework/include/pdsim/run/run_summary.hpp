@@ -10,7 +10,8 @@ struct CrackSummary {
   bool initiated = false;
   double initiation_time = -1.0;
   double length = 0.0;
-  double average_speed = 0.0;
+  double average_speed = 0.0;         // theory.md §10: to the end or the boundary
+  double speed_before_link_up = 0.0;  // the same, ended before cracks from two roots link
   double intergranular_fraction = 0.0;
   double tip_x = 0.0, tip_y = 0.0;
   std::size_t broken_bonds = 0;

@@ -80,19 +80,23 @@ struct Dilatation {
 // The dilatation part of a bond's force is A * coef * ... * sum: the
 // symmetric form coef = g, sum = theta_k + theta_j, or (TwoSided, the moment
 // correction away from a deep segment) coef = w / |xi|, sum = h_k theta_k +
-// h_j theta_j from fields.htheta.
+// h_j theta_j from fields.htheta, with the offset's cos 2phi and sin 2phi.
 struct DilatationFactors {
   double coef, sum;
 };
+// What the two-sided form needs of the offset: w / |xi|, cos 2phi, sin 2phi.
+struct OffsetTrig {
+  double w_il = 0.0, cos2 = 0.0, sin2 = 0.0;
+};
 template <bool TwoSided, class Bond>
-[[gnu::always_inline]] inline DilatationFactors dilatation_factors(const FieldView& f, const Stencil& st, const Bond& b,
-                                                                   int i) {
+[[gnu::always_inline]] inline DilatationFactors dilatation_factors(const FieldView& f, const Bond& b, int i,
+                                                                   const OffsetTrig& t) {
   if constexpr (TwoSided) {
     double* const* H = f.htheta;
-    const int o = b.g.o;
-    return {b.g.w * b.g.il, (H[0][b.k(i)] + H[0][b.j(i)]) + (H[1][b.k(i)] + H[1][b.j(i)]) * st.cos2[o] +
-                                (H[2][b.k(i)] + H[2][b.j(i)]) * st.sin2[o]};
+    return {t.w_il, (H[0][b.k(i)] + H[0][b.j(i)]) + (H[1][b.k(i)] + H[1][b.j(i)]) * t.cos2 +
+                        (H[2][b.k(i)] + H[2][b.j(i)]) * t.sin2};
   } else {
+    (void)t;
     return {b.template ch<Channel::Dilatation>(i), f.theta[b.k(i)] + f.theta[b.j(i)]};
   }
 }
@@ -106,20 +110,28 @@ struct Force {
   FieldView f;
   const Stencil& st;
   Constants c;
+  // Per offset (bond_traversal.hpp, prepare_offset): A / |xi|, |xi|^2 and
+  // the two-sided form's factors.
+  double A_il = 0.0, len2 = 0.0;
+  OffsetTrig trig;
+  void at_offset(const BondGeometry& g) {
+    A_il = c.A * g.il;
+    len2 = g.len * g.len;
+    trig = {g.w * g.il, st.cos2[g.o], st.sin2[g.o]};
+  }
   template <class Bond>
   [[gnu::always_inline]] auto state(const Bond& b, int i) const {
     return bond_state<Linear>(b, i);
   }
   template <class Bond, class Kin>
   [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, Kin k) const {
-    const DilatationFactors dil = dilatation_factors < Moment && !Bond::kDeep > (f, st, b, i);
+    const DilatationFactors dil = dilatation_factors < Moment && !Bond::kDeep > (f, b, i, trig);
     const double kb = b.template ch<Channel::Stiffness>(i);
     if constexpr (Linear) {
       const double t = c.A * dil.coef * dil.sum + c.B * kb * linear_extension(b, i);
       return {t * b.g.nx, t * b.g.ny};
     } else {
-      const double t =
-          (c.A * b.g.il * dil.coef * (b.g.len * b.g.len + k.dot) * k.inv_y * dil.sum + c.B * kb * k.ext) * k.inv_y;
+      const double t = (A_il * dil.coef * (len2 + k.dot) * k.inv_y * dil.sum + c.B * kb * k.ext) * k.inv_y;
       return {t * k.yx, t * k.yy};
     }
   }
@@ -208,8 +220,8 @@ struct Rows {
 
 template <bool Linear>
 void run_force(const KernelArgs& a, Block block, Constants c) {
-  if (a.fields.htheta[0]) return for_bonds(a, block, Force<Linear, true>{a.fields, a.bonds.stencil, c});
-  for_bonds(a, block, Force<Linear, false>{a.fields, a.bonds.stencil, c});
+  if (a.fields.htheta[0]) return for_bonds(a, block, Force<Linear, true>{a.fields, a.bonds.stencil, c, 0.0, 0.0, {}});
+  for_bonds(a, block, Force<Linear, false>{a.fields, a.bonds.stencil, c, 0.0, 0.0, {}});
 }
 
 }  // namespace

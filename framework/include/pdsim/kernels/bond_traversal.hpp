@@ -15,6 +15,7 @@
 // and, where it needs them,
 //   State state(const Bond&, int i) const;  per-bond kinematics (else NoState)
 //   using Breaks = <damage test>;           a force term's damage test (void: none)
+//   void at_offset(const BondGeometry&);    per-offset constants (per bond on the list)
 //   static constexpr bool kEndWeights;      true when it reads bond.own()
 // with Bond a StencilBonds (the bonds of one offset of a segment) or a
 // ListBond, and i the bond's index in it: one interface, geometry g, end
@@ -130,6 +131,15 @@ template <class Term, class Bond>
     return NoState{};
 }
 
+// A term's constants that depend only on the reference bond (products of
+// its geometry and the term's own constants) are made once per stencil
+// offset by its at_offset(g), where it has one: written into the bond loop
+// they sit under the live mask, and GCC then computes them per bond.
+template <class Term>
+[[gnu::always_inline]] inline void prepare_offset(Term& term, const BondGeometry& g) {
+  if constexpr (requires { term.at_offset(g); }) term.at_offset(g);
+}
+
 // acc[q][i] += r[q] for a live bond, unrolled over q: a loop over the sums
 // inside the bond loop would keep r in memory and stop the vectoriser.
 template <std::size_t N, std::size_t... Q>
@@ -157,48 +167,51 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   const bool own = kTermEndWeights<Term> && !Deep && !a.bonds.weights.empty();
   const bool damage = kTermBreaks<Term> && Bits && a.damage;
   const Stencil& st = a.bonds.stencil;
-  segment_loop<Deep, Bits>(a.bonds, s, a.alive,
-                           [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c, auto tag, const unsigned char* on,
-                               unsigned char* over, int first, int last) -> bool {
-                             const Term term = segment_term;  // this function's own: its pointers are loop-invariant
-                             const double* __restrict uxk = a.fields.ux + s.cell0;
-                             const double* __restrict uyk = a.fields.uy + s.cell0;
-                             const StencilBonds<Deep> b{stencil_geometry(st, o),
-                                                        c,
-                                                        own ? own_energy_share(a.bonds, s, o, lin, share) : nullptr,
-                                                        s.cell0,
-                                                        s.cell0 + lin,
-                                                        uxk,
-                                                        uyk,
-                                                        uxk + lin,
-                                                        uyk + lin};
-                             const auto alive = [&](int i) __attribute__((always_inline)) {
-                               return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
-                             };
-                             if constexpr (kTermBreaks<Term>) {
-                               if (damage) {
-                                 using Breaks = typename Term::Breaks;
-                                 int any = 0;
+  // The pass of one offset, inlined into the segment loop: a shallow
+  // segment by an edge has a few points, and a call per offset cost the
+  // bond-based force with damage 8 % (docs/performance.md).
+  const auto offset_pass = [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c, auto tag, const unsigned char* on,
+                               unsigned char* over, int first, int last) __attribute__((always_inline))
+                               ->bool {
+    Term term = segment_term;  // this offset's own: its pointers are loop-invariant
+    const double* __restrict uxk = a.fields.ux + s.cell0;
+    const double* __restrict uyk = a.fields.uy + s.cell0;
+    const StencilBonds<Deep> b{stencil_geometry(st, o),
+                               c,
+                               own ? own_energy_share(a.bonds, s, o, lin, share) : nullptr,
+                               s.cell0,
+                               s.cell0 + lin,
+                               uxk,
+                               uyk,
+                               uxk + lin,
+                               uyk + lin};
+    prepare_offset(term, b.g);
+    const auto alive = [&](int i) __attribute__((always_inline)) {
+      return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
+    };
+    if constexpr (kTermBreaks<Term>) {
+      if (damage) {
+        using Breaks = typename Term::Breaks;
+        int any = 0;
 #pragma omp simd reduction(| : any)
-                                 for (int i = first; i < last; ++i) {
-                                   // The state is made twice and merged by the compiler: a named
-                                   // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
-                                   const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
-                                   any |= static_cast<int>(al & brk);
-                                   accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
-                                 }
-                                 if (!any) return false;
-                                 for (int i = first; i < last; ++i)
-                                   over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
-                                 return true;
-                               }
-                             }
-                             (void)over;
+        for (int i = first; i < last; ++i) {
+          // The state is made twice and merged by the compiler: a named
+          // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
+          const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
+          any |= static_cast<int>(al & brk);
+          accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
+        }
+        if (!any) return false;
+        for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
+        return true;
+      }
+    }
+    (void)over;
 #pragma omp simd
-                             for (int i = first; i < last; ++i)
-                               accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
-                             return false;
-                           });
+    for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
+    return false;
+  };
+  segment_loop<Deep, Bits>(a.bonds, s, a.alive, offset_pass);
   for (int i = 0; i < s.length; ++i) {
     std::array<double, N> sums;
     for (std::size_t q = 0; q < N; ++q) sums[q] = acc[q][i];
@@ -209,7 +222,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
 // The listed points [block.begin, block.end), one bond at a time.
 template <class Term>
 void list_points(const KernelArgs& a, Block block, const Term& shared_term) {
-  const Term term = shared_term;
+  Term term = shared_term;
   constexpr std::size_t N = Term::kSums;
   const NeighbourList& l = a.bonds.list;
   for (std::size_t p = block.begin; p < block.end; ++p) {
@@ -217,6 +230,7 @@ void list_points(const KernelArgs& a, Block block, const Term& shared_term) {
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const ListBond b{
           list_geometry(l, q), a.bonds, q, k, j, a.fields.ux[j] - a.fields.ux[k], a.fields.uy[j] - a.fields.uy[k]};
+      prepare_offset(term, b.g);
       const auto kin = term_state(term, b, 0);
       if constexpr (kTermBreaks<Term>) {
         if (a.damage && on && typename Term::Breaks{}(b, 0, kin)) {

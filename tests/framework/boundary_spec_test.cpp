@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/test_helpers.hpp"
+#include "pdsim/model/model.hpp"
 #include "pdsim/params/toml_params.hpp"
 #include "pdsim/scene/boundary_spec.hpp"
 #include "pdsim/scene/scene.hpp"
@@ -70,6 +71,49 @@ TEST(TypedBoundaries, NoFailZonesAreTyped) {
   EXPECT_EQ(z[0].width, 2.0e-3);
   EXPECT_FALSE(z[1].at.side);
   EXPECT_EQ(z[1].at.region.max.x, 0.005);
+}
+
+// A depth in horizons marks the points a depth in metres of the same size
+// marks (delta = m dx = 3 mm here), follows a change of m, and a named zone
+// is reachable from --set.
+TEST(TypedBoundaries, NoFailDepthInHorizonsFollowsTheHorizon) {
+  const std::string damage = "\n[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.01\n";
+  const auto marked = [](const Scene& scene) {
+    auto model = Model::build(scene, plugins(), ModelNeeds{true});
+    std::size_t n = 0;
+    for (auto c : model->points) n += model->no_fail[c] ? 1 : 0;
+    return n;
+  };
+  const Scene metres =
+      scene_from_text(tiny_scene() + damage + "[[damage.no_fail]]\nside = \"right\"\nwidth = 3.0e-3\n");
+  const Scene horizons = scene_from_text(
+      tiny_scene() + damage + "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = 1.0\n");
+  EXPECT_EQ(horizons.no_fail_zones().at(0).depth(3.0e-3), 3.0e-3);
+  const std::size_t one = marked(metres);
+  EXPECT_EQ(one, 30u);
+  EXPECT_EQ(marked(horizons), one);
+  // m = 3 -> 4.2 at the same dx: the strip deepens with delta, 3 -> 4.2 mm.
+  // The columns sit at x = 0.5 mm + i mm, 10 rows each: 3 columns lie within
+  // 3 mm of the right edge (x = 20 mm), 4 within 4.2 mm.
+  const Scene wider = scene_from_text(tiny_scene() + damage +
+                                          "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = "
+                                          "1.0\n",
+                                      {"lattice.horizon_factor=4.2"});
+  EXPECT_EQ(marked(wider), 40u);
+  const Scene by_name = scene_from_text(
+      tiny_scene() + damage + "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = 1.0\n",
+      {"damage.no_fail.grip.width_horizons=1.4"});
+  EXPECT_EQ(marked(by_name), marked(wider));
+}
+
+TEST(TypedBoundaries, NoFailDepthInHorizonsNeedsASideAndNoWidth) {
+  const std::string text = "region = { min = [0.0, 0.0], max = [1.0, 1.0] }\nwidth = 1.0e-3\nwidth_horizons = 1.0\n";
+  const toml::table t = parse_toml_text(text, "test.toml");
+  Diagnostics diag;
+  read_no_fail_spec(params_from_toml(&t, &t, "damage.no_fail.0", "test.toml"), diag);
+  const std::string a = all_errors(diag);
+  EXPECT_CONTAINS(a, position_of(text, "1.0\n") + ": key 'damage.no_fail.0.width_horizons': a depth needs a side");
+  EXPECT_CONTAINS(a, "key 'damage.no_fail.0.width_horizons': give one of 'width' (m) and 'width_horizons'");
 }
 
 TEST(SceneFacts, PluginsSeeOtherSectionsAsTypedFacts) {

@@ -261,7 +261,7 @@ void ModelBuilder::mark_no_fail() {
     for (auto c : m_->points) {
       const Vec2 p = g.position(c);
       bool in = false;
-      const double w = z.width;
+      const double w = z.depth(m_->context.horizon);
       if (!z.at.side) {
         in = z.at.region.contains(p);
       } else {

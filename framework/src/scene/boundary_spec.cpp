@@ -87,6 +87,11 @@ NoFailSpec read_no_fail_spec(const Params& zone, Diagnostics& diag) {
   spec.source = zone;
   spec.at = read_placement(zone, diag);
   spec.width = zone.real("width");
+  if (zone.has("width_horizons")) {
+    spec.width_horizons = zone.real("width_horizons");
+    if (!spec.at.side) zone.error(diag, "width_horizons", "a depth needs a side; a region is its own extent");
+    if (spec.width != 0.0) zone.error(diag, "width_horizons", "give one of 'width' (m) and 'width_horizons'");
+  }
   return spec;
 }
 

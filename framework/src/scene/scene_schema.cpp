@@ -81,9 +81,14 @@ Schema boundary_variants() {
 
 Schema no_fail_schema() {
   Schema s;
+  s.string("name").with_doc(
+      "optional: names the zone, so that --set and studies can reach its keys (damage.no_fail.NAME.width)");
   add_placement_keys(s);
   s.real("width").with_unit("m").at_least(0.0).with_default(0.0).with_doc(
       "with side: depth of the strip measured from that edge (fictitious layers are always included)");
+  s.real("width_horizons")
+      .at_least(0.0)
+      .with_doc("with side: the depth in horizons (delta) instead of metres, so that it follows delta in a study");
   return s;
 }
 

@@ -40,8 +40,11 @@ struct BoundarySpec {
 
 struct NoFailSpec {
   Placement at;
-  double width = 0.0;  // with a side: depth of the strip from that edge
+  double width = 0.0;                    // with a side: depth of the strip from that edge, m
+  std::optional<double> width_horizons;  // or that depth in horizons
   Params source;
+  // The depth in metres for a horizon delta.
+  double depth(double delta) const { return width_horizons ? *width_horizons * delta : width; }
 };
 
 // The typed boundaries and no-fail zones of a validated scene.

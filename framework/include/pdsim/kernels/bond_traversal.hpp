@@ -192,13 +192,13 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     if constexpr (kTermBreaks<Term>) {
       if (damage) {
         using Breaks = typename Term::Breaks;
-        int any = 0;
+        long long any = 0;  // as wide as a double: an int would pair two vectors of doubles per iteration
 #pragma omp simd reduction(| : any)
         for (int i = first; i < last; ++i) {
           // The state is made twice and merged by the compiler: a named
           // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
           const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
-          any |= static_cast<int>(al & brk);
+          any |= static_cast<long long>(al & brk);
           accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
         }
         if (!any) return false;

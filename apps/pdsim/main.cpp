@@ -29,13 +29,7 @@ void load_plugins(Registry& registry, const cli::Options& o) {
     exe = boost::dll::program_location().string();
   } catch (const std::exception&) {
   }
-  for (const auto& dir : plugin_search_path(exe, o.plugin_paths)) {
-    if (std::filesystem::is_regular_file(dir)) {
-      registry.load_library(dir);
-    } else {
-      registry.load_directory(dir);
-    }
-  }
+  load_plugin_search_path(registry, plugin_search_path(exe, o.plugin_paths));
 }
 
 std::string scene_argument(const cli::Options& o) {

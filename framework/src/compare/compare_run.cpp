@@ -111,11 +111,15 @@ CompareOutcome run_comparison(const Scene& scene, const Registry& registry, cons
                            format_sig(100.0 * report.discretisation.rel_l2, 3) + " % (against the model's continuum)");
   }
 
+  out.compared = true;
+  // Without outputs (a Python caller that wants the report only) nothing
+  // is written: the report is in `out`.
+  if (!options.write_outputs) return out;
   std::string stem = std::filesystem::path(scene.file()).stem().string();
   if (stem.empty()) stem = "scene";
   write_reference_frames(out.dir / report.reference, stem, ref);
   const Params output = scene.section("output");
-  if (options.write_outputs && output.boolean("frames")) {
+  if (output.boolean("frames")) {
     add_reference_to_frame(out.dir / (stem + "_000000.vtu"), model, output.boolean("include_fictitious"), ref);
   }
   std::string title = s.scene;
@@ -123,7 +127,6 @@ CompareOutcome run_comparison(const Scene& scene, const Registry& registry, cons
   title.append("|, relative L2 ").append(format_sig(100.0 * report.field.rel_l2, 3)).append(" %");
   write_error_picture(out.dir / "error.png", model, ref, title);
   write_file_atomic(out.dir / "compare.json", comparison_json(report));
-  out.compared = true;
   return out;
 }
 

@@ -275,8 +275,25 @@ void Registry::throw_wrong_interface(const RegisteredPlugin& plugin) const {
 
 std::vector<std::filesystem::path> plugin_search_path(const std::filesystem::path& executable,
                                                       const std::vector<std::string>& extra_dirs) {
+  return plugin_search_path_from(
+      executable.empty() ? std::filesystem::path() : executable.parent_path() / ".." / "lib" / "pdsim" / "plugins",
+      extra_dirs);
+}
+
+void load_plugin_search_path(Registry& registry, const std::vector<std::filesystem::path>& path) {
+  for (const auto& dir : path) {
+    if (std::filesystem::is_regular_file(dir)) {
+      registry.load_library(dir);
+    } else {
+      registry.load_directory(dir);
+    }
+  }
+}
+
+std::vector<std::filesystem::path> plugin_search_path_from(const std::filesystem::path& bundled_dir,
+                                                           const std::vector<std::string>& extra_dirs) {
   std::vector<std::filesystem::path> dirs;
-  if (!executable.empty()) dirs.push_back(executable.parent_path() / ".." / "lib" / "pdsim" / "plugins");
+  if (!bundled_dir.empty()) dirs.push_back(bundled_dir);
   if (const char* env = std::getenv("PDSIM_PLUGIN_PATH")) {
     std::string s(env);
     std::size_t start = 0;

@@ -120,6 +120,7 @@ std::string Simulation::plugin_names() const {
 // from inside a threaded kernel, whose exceptions Model carries out): it is
 // reported with the step and the plugins of the run.
 void Simulation::run_integrator() {
+  integrating_ = true;
   auto where = [&] {
     std::string w = "the run failed ";
     if (model_->dynamic()) {
@@ -166,8 +167,11 @@ int Simulation::run() {
       // The original error matters more than the summary.
     }
   };
+  // A driver stepping the run (RunOptions::pause) takes over here, with
+  // the model built and nothing integrated yet.
+  if (options_.pause && !options_.pause(-1)) stop_requested_ = true;
   try {
-    run_integrator();
+    if (!stop_requested_) run_integrator();
     // Whatever the integrator did, the state it leaves is finite.
     check_finite(model_->dynamic() ? current_step_ : std::max<long>(summary_.iterations, 0), summary_.time);
   } catch (const NumericalError& e) {
@@ -177,7 +181,8 @@ int Simulation::run() {
     record_failure(e.what());
     throw;
   }
-  const int sig = interrupt_signal();
+  // A stop asked of this run alone ends it as SIGINT would.
+  const int sig = interrupt_signal() != 0 ? interrupt_signal() : stop_requested_ ? SIGINT : 0;
   // A static solution above its tolerance is no result, unless accepted.
   const bool unconverged = !model_->dynamic() && !summary_.converged && !sig && !allow_unconverged();
   summary_.status = sig ? "interrupted" : unconverged ? "not_converged" : "completed";
@@ -245,7 +250,32 @@ void Simulation::finish_summary() {
 }
 
 bool Simulation::interrupted() const {
-  return interrupt_signal() != 0;
+  return interrupt_signal() != 0 || stop_requested_;
+}
+
+void Simulation::write_frame_now() {
+  if (!options_.write_outputs) throw OutputError("this run writes no outputs (no output directory was given)");
+  output_->write_frame(*model_, model_->dynamic() ? current_step_ : 0, summary_.time);
+}
+
+std::vector<double>& Simulation::user_body_force() {
+  Fields& f = model_->fields;
+  if (f.bx.empty()) {
+    // The integrators read once, when they start, whether there is a body
+    // force (velocity_verlet, cg_static, adr): later it would be ignored.
+    if (integrating_) {
+      throw InputError(
+          "the body force of a scene without tractions must be set up before the first step or run (access it "
+          "once before stepping)");
+    }
+    f.bx.assign(model_->grid.cells(), 0.0);
+    f.by.assign(model_->grid.cells(), 0.0);
+  }
+  return boundaries_->user_body_force();
+}
+
+void Simulation::set_boundary_velocity(const std::string& name, double vx, double vy) {
+  boundaries_->set_velocity(name, Vec2{vx, vy}, summary_.time);
 }
 
 void Simulation::apply_boundary_conditions(double t) {
@@ -325,6 +355,7 @@ bool Simulation::end_of_step(long step, double t) {
     write_checkpoint(step, t);
   }
   if (progress_) progress_->update(step);
+  if (options_.pause && !options_.pause(step)) stop_requested_ = true;
   return !interrupted();
 }
 

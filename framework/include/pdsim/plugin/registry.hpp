@@ -78,5 +78,12 @@ class Registry {
 // PDSIM_PLUGIN_PATH (colon-separated), then the --plugin-path directories.
 std::vector<std::filesystem::path> plugin_search_path(const std::filesystem::path& executable,
                                                       const std::vector<std::string>& extra_dirs);
+// The same with the bundled plugin directory given, for a host that is not
+// the program (the Python module, next to build/lib).
+std::vector<std::filesystem::path> plugin_search_path_from(const std::filesystem::path& bundled_dir,
+                                                           const std::vector<std::string>& extra_dirs);
+// Loads the libraries of every directory on a search path (a file on it is
+// loaded as one library); a missing directory is skipped.
+void load_plugin_search_path(Registry& registry, const std::vector<std::filesystem::path>& path);
 
 }  // namespace pdsim

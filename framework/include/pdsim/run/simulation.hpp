@@ -5,6 +5,7 @@
 // checkpoints.
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,13 @@ struct RunOptions {
   bool resume = false;     // continue from the newest checkpoint
   bool overwrite = false;  // remove an earlier run's outputs first (else such a directory is refused)
   bool write_outputs = true;
+  // A driver that runs the scene a few steps at a time (the Python module,
+  // python/src/stepped_run.hpp) gets control on the run's own thread: once
+  // set-up is done (step -1, before the integrator starts) and at the end
+  // of every dynamic step, after that step's outputs.  It may block there
+  // and read or change the model; returning false stops the run as an
+  // interrupt does.
+  std::function<bool(long step)> pause;
 };
 
 class Simulation final : public IntegratorHost {
@@ -47,6 +55,26 @@ class Simulation final : public IntegratorHost {
   long current_step() const { return current_step_; }
   double start_time() const { return start_time_; }
   bool interrupted() const;
+  // Asks the run to stop at its next step or iteration, as SIGINT does, but
+  // for this run alone (any thread may call it).
+  void request_stop() { stop_requested_ = true; }
+  // Valid once set-up is done (from the pause hook at step -1 on).
+  bool ready() const { return static_cast<bool>(model_); }
+  // The time end_of_step() last saw (dynamics; 0 before the first step).
+  double time() const { return summary_.time; }
+  // A frame of the current state into the output directory, added to the
+  // .pvd (OutputError when the run writes no outputs).
+  void write_frame_now();
+  // An external body force density (N/m^3) on every cell, added to the
+  // tractions' from the next boundary-condition update on; x then y, each
+  // sized grid cells.  Available before the integrator starts, or at any
+  // time in a scene with tractions (whose body force the integrator reads
+  // already).  Returns the array the caller may write.
+  std::vector<double>& user_body_force();
+  // The prescribed velocity of a velocity boundary, from the next step on;
+  // its displacement stays continuous (InputError for an unknown name or a
+  // boundary of another type).
+  void set_boundary_velocity(const std::string& name, double vx, double vy);
 
   // --- IntegratorHost
   Model& model() override { return *model_; }
@@ -89,7 +117,9 @@ class Simulation final : public IntegratorHost {
   long frame_every_ = 0, energy_every_ = 0, checkpoint_every_ = 0;
   long start_step_ = 0;
   long current_step_ = 0;
-  bool stepped_ = false;  // end_of_step() has run
+  bool stepped_ = false;      // end_of_step() has run
+  bool integrating_ = false;  // the integrator has started
+  std::atomic<bool> stop_requested_{false};
   double start_time_ = 0.0;
   // Wall time of the runs before a resume (from the checkpoint): a resumed
   // run's wall_seconds covers the whole computation, not only its own part.

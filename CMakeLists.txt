@@ -16,6 +16,7 @@ option(PDSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PDSIM_BUILD_BENCHMARKS "Build the Google Benchmark cases" ON)
 option(PDSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(PDSIM_FUZZ "Build the libFuzzer scene target (needs clang)" OFF)
+option(PDSIM_PYTHON "Build the Python module into build/python/pdsim (when pybind11 and Python are found)" ON)
 set(PDSIM_ARCH "native" CACHE STRING
     "Target CPU for the numerical kernels: 'native' (this machine, AVX-512 where present) or 'portable' (x86-64-v2)")
 
@@ -64,6 +65,26 @@ add_subdirectory(framework)
 include(cmake/PdsimSdk.cmake)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+
+# The Python module (docs/python.md).  Debian's python3 first: a python3
+# earlier on PATH (pyenv, a virtualenv) may lack numpy and pytest, and the
+# module must match the interpreter that imports it.  Without pybind11 or
+# the Python headers the rest builds as before.
+if(PDSIM_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "pdsim: the Python module is not built (needs pybind11 and the Python headers: scripts/install-deps.sh)")
+    set(PDSIM_PYTHON OFF)
+  endif()
+endif()
 
 if(PDSIM_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,8 @@ packages=(
   libgtest-dev libbenchmark-dev       # tests and benchmarks
   gnuplot-nox                         # plots of study reports
   python3 python3-pytest              # the study scripts and their tests (tests/scripts/)
+  pybind11-dev python3-dev python3-numpy   # the Python module (python/, docs/python.md) and its tests
+  python3-matplotlib                  # the plots of examples/python/
   clang libclang-rt-14-dev            # the libFuzzer scene fuzzer
   clang-format                        # one C++ style (.clang-format, scripts/format_check.sh)
 )

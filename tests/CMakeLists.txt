@@ -81,3 +81,28 @@ if(PDSIM_PYTEST_PYTHON)
              COMMAND bash -c "exec '${PDSIM_PYTEST_PYTHON}' -m pytest -q -p no:cacheprovider \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/scripts/test_ensemble_stats.py\"")
   endif()
 endif()
+
+# Tests of the Python module (tests/python/, pytest; docs/python.md), with
+# the interpreter the module was built for.  Not registered where the
+# module is not built, or that python3 lacks pytest or numpy.
+if(PDSIM_PYTHON AND TARGET pdsim_python)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy" RESULT_VARIABLE pdsim_no_pytest_numpy
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(pdsim_no_pytest_numpy EQUAL 0)
+    set(pdsim_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PDSIM_BINARY=$<TARGET_FILE:pdsim>"
+                         "PYTHONDONTWRITEBYTECODE=1")
+    if(PDSIM_SANITIZE)
+      # The module is built with the sanitizers, the interpreter is not: the
+      # runtime must be loaded first, and leaks of the interpreter itself
+      # are not ours to report.
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE pdsim_libasan
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND pdsim_python_env "LD_PRELOAD=${pdsim_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+    endif()
+    # From PDSIM_SOURCE_DIR when set (scripts/test.sh: a bare copy of the
+    # tracked files), as the GoogleTest suite reads its data.
+    add_test(NAME Python.Module
+             COMMAND bash -c "cd \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\" && exec '${Python3_EXECUTABLE}' -m pytest -q -p no:cacheprovider tests/python")
+    set_tests_properties(Python.Module PROPERTIES ENVIRONMENT "${pdsim_python_env}" TIMEOUT 900)
+  endif()
+endif()

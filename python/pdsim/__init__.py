@@ -66,6 +66,8 @@ def _override_texts(overrides):
     """
     if overrides is None:
         return []
+    if isinstance(overrides, str):
+        raise TypeError('overrides: a dict {"key": value} or a list of "KEY=VALUE" texts, not one string')
     if isinstance(overrides, dict):
         texts = []
         for key, value in overrides.items():

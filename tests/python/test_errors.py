@@ -1,5 +1,7 @@
 # Errors are the command's: InputError (a ValueError) for what `pdsim`
 # exits 2 on, NumericalError for exit 3, each with the command's message.
+import re
+
 import pytest
 
 import pdsim
@@ -61,3 +63,14 @@ def test_misuse_raises_with_a_reason(source):
         sim.write_frame()
     with pytest.raises(TypeError):
         pdsim.Simulation("share/scenes/quickstart.toml")
+
+
+def test_overrides_take_python_values_and_none_unsets(source):
+    scene = source / "share/scenes/quickstart.toml"
+    s = pdsim.load_scene(scene, overrides={"material.orientation_deg": 15, "scene.name": "a [b]", "damage": None})
+    assert s.name == "a [b]" and "[damage]" not in s.text
+    assert re.search(r"^orientation_deg = 15(\.0)?$", s.text, re.M)
+    with pytest.raises(TypeError):
+        pdsim.load_scene(scene, overrides="solver.steps=3")
+    with pytest.raises(pdsim.InputError, match="not a TOML value"):
+        pdsim.load_scene(scene, overrides={"solver.steps": object()})

@@ -95,9 +95,11 @@ class Fields:
     """A run's per-cell fields, by name: sim.fields["displacement"].
 
     Arrays are over the lattice cells (the padded grid, row-major); sim.points
-    picks the material points in the frames' order.  State fields are views of
-    the run's own memory (no copy, owndata False); derived ones (position,
-    volume, kind, grain, orientation_deg, damage) are computed on access.
+    picks the material points in the frames' order.  Every field but damage is
+    a view of the run's memory (no copy, owndata False): the state fields
+    writable, the constant ones (position, volume, kind, grain,
+    orientation_deg) read-only; damage, derived from the bond states, is a new
+    array on each access.
     """
 
     def __init__(self, sim):
@@ -134,13 +136,21 @@ class Simulation:
         self._sim = _pdsim._Simulation(scene, int(threads), "" if out is None else os.fspath(out), overwrite, progress)
         self.fields = Fields(self._sim)
 
-    def step(self, n=1):
+    def step(self, n=1, callback=None):
         """Runs n more time steps (fewer at the scene's end); the GIL is released meanwhile.
 
-        Ctrl-C raises KeyboardInterrupt at the end of the step under way; the run
-        can go on afterwards.
+        callback(sim), when given, is called after each step (it may read fields
+        and change loads). Ctrl-C raises KeyboardInterrupt at the end of the step
+        under way; the run can go on afterwards.
         """
-        self._sim.step(int(n))
+        if callback is None:
+            self._sim.step(int(n))
+            return
+        for _ in range(int(n)):
+            if self.done:
+                break
+            self._sim.step(1)
+            callback(self)
 
     def run(self):
         """On to the scene's end: its steps, or a static solver's convergence; returns summary()."""

@@ -1,8 +1,10 @@
 // pdsim.Simulation: one scene's run, stepped from Python (SteppedRun), its
 // fields as numpy arrays over the lattice cells.  The state fields
 // (displacement, velocity, force, body forces, dilatation) are views of
-// the model's own arrays, no copy: each holds the Simulation as its base,
-// so a view outlives neither the memory nor the object it reads.
+// the model's own arrays, and the constant ones (position, volume, kind,
+// grain, orientation) read-only views of arrays made once; each holds the
+// Simulation as its base, so a view never outlives the memory it reads.
+// Only damage, derived from the bond states, is a new array each time.
 #include <csignal>
 #include <vector>
 
@@ -23,6 +25,10 @@ namespace {
 struct PySimulation {
   std::unique_ptr<SteppedRun> run;
   Model& model() { return run->simulation().model(); }
+  // Fields the model does not store per cell but that do not change during
+  // a run, made once on first use so that they too are views.
+  std::vector<double> position, volume, orientation;
+  std::vector<int> grain;
 };
 
 SteppedRun::InterruptCheck interrupt_check() {
@@ -53,13 +59,25 @@ py::array scalar_view(const py::object& owner, double* v, std::size_t cells) {
   return py::array(py::dtype::of<double>(), {static_cast<py::ssize_t>(cells)}, {py::ssize_t{sizeof(double)}}, v, owner);
 }
 
-// A computed field (not stored per cell by the model): a new array.
-template <class T, class F>
-py::array_t<T> computed(std::size_t cells, F&& value) {
-  py::array_t<T> a(static_cast<py::ssize_t>(cells));
-  auto w = a.template mutable_unchecked<1>();
-  for (std::size_t c = 0; c < cells; ++c) w(static_cast<py::ssize_t>(c)) = value(static_cast<std::ptrdiff_t>(c));
+template <class T>
+py::array read_only_view(const py::object& owner, const std::vector<T>& v, std::size_t cells) {
+  const auto columns = static_cast<py::ssize_t>(v.size() / cells);
+  py::array a =
+      columns == 1
+          ? py::array(py::dtype::of<T>(), {static_cast<py::ssize_t>(cells)}, {py::ssize_t{sizeof(T)}}, v.data(), owner)
+          : py::array(py::dtype::of<T>(), {static_cast<py::ssize_t>(cells), columns},
+                      {static_cast<py::ssize_t>(columns * sizeof(T)), py::ssize_t{sizeof(T)}}, v.data(), owner);
+  a.attr("flags").attr("writeable") = false;  // derived from the lattice: writing would change nothing
   return a;
+}
+
+// A constant field, filled on first use: value(c, out) appends cell c's entries.
+template <class T, class F>
+const std::vector<T>& constant(std::vector<T>& cache, std::size_t cells, F&& value) {
+  if (cache.empty()) {
+    for (std::size_t c = 0; c < cells; ++c) value(static_cast<std::ptrdiff_t>(c), cache);
+  }
+  return cache;
 }
 
 std::vector<std::string> field_names(Model& m) {
@@ -82,30 +100,45 @@ py::object field(const py::object& self, const std::string& name) {
   if (name == "dilatation" && !f.theta.empty()) return scalar_view(self, f.theta.data(), n);
   if (name == "body_force_total" && !f.bx.empty()) return vector_view(self, f.bx.data(), f.by.data(), n);
   if (name == "position") {
-    py::array_t<double> a({static_cast<py::ssize_t>(n), py::ssize_t{2}});
-    auto w = a.mutable_unchecked<2>();
-    for (std::size_t c = 0; c < n; ++c) {
-      const Vec2 x = m.grid.position(static_cast<std::ptrdiff_t>(c));
-      w(static_cast<py::ssize_t>(c), 0) = x.x;
-      w(static_cast<py::ssize_t>(c), 1) = x.y;
-    }
-    return a;
+    return read_only_view(self,
+                          constant(s.position, n,
+                                   [&](std::ptrdiff_t c, std::vector<double>& out) {
+                                     const Vec2 x = m.grid.position(c);
+                                     out.push_back(x.x);
+                                     out.push_back(x.y);
+                                   }),
+                          n);
   }
   if (name == "volume") {
-    const double V = m.cell_volume();
-    return computed<double>(n, [&](std::ptrdiff_t c) { return m.grid.exists(c) ? V : 0.0; });
+    return read_only_view(self,
+                          constant(s.volume, n,
+                                   [&](std::ptrdiff_t c, std::vector<double>& out) {
+                                     out.push_back(m.grid.exists(c) ? m.cell_volume() : 0.0);
+                                   }),
+                          n);
   }
-  if (name == "kind") return computed<std::uint8_t>(n, [&](std::ptrdiff_t c) { return m.grid.kinds()[c]; });
-  if (name == "grain") return computed<int>(n, [&](std::ptrdiff_t c) { return m.grain_of(c); });
+  if (name == "grain") {
+    return read_only_view(
+        self, constant(s.grain, n, [&](std::ptrdiff_t c, std::vector<int>& out) { out.push_back(m.grain_of(c)); }), n);
+  }
   if (name == "orientation_deg") {
-    return computed<double>(n, [&](std::ptrdiff_t c) {
-      const auto g = static_cast<std::size_t>(m.grain_of(c));
-      return g < m.orientation_deg.size() ? m.orientation_deg[g] : 0.0;
-    });
+    return read_only_view(self,
+                          constant(s.orientation, n,
+                                   [&](std::ptrdiff_t c, std::vector<double>& out) {
+                                     const auto g = static_cast<std::size_t>(m.grain_of(c));
+                                     out.push_back(g < m.orientation_deg.size() ? m.orientation_deg[g] : 0.0);
+                                   }),
+                          n);
+  }
+  if (name == "kind") {
+    py::array a(py::dtype::of<std::uint8_t>(), {static_cast<py::ssize_t>(n)}, {py::ssize_t{1}}, m.grid.kinds(), self);
+    a.attr("flags").attr("writeable") = false;
+    return a;
   }
   if (name == "damage" && m.bonds.has_bond_state) {
+    // From the bond states when asked: a new array, not a view.
     const std::vector<double> phi = m.damage_index();
-    return computed<double>(n, [&](std::ptrdiff_t c) { return phi[c]; });
+    return py::array_t<double>(static_cast<py::ssize_t>(n), phi.data());
   }
   std::string known;
   for (const auto& k : field_names(m)) known += (known.empty() ? "" : ", ") + k;

@@ -17,8 +17,13 @@ def sim(source):
 def test_state_fields_are_views_without_copy(sim):
     for name in ("displacement", "velocity", "force", "dilatation"):
         a = sim.fields[name]
-        assert a.flags.owndata is False, name
+        assert a.flags.owndata is False and a.flags.writeable, name
         assert a.base is not None
+    for name in ("position", "volume", "kind", "grain", "orientation_deg"):
+        a = sim.fields[name]
+        assert a.flags.owndata is False and not a.flags.writeable, name
+        assert np.shares_memory(a, sim.fields[name]), name  # made once, then the same memory
+    assert sim.fields["damage"].flags.owndata  # derived from the bonds on each access
     u = sim.fields["displacement"]
     sim.step(10)
     # The same memory: the view taken before the steps shows their result.
@@ -44,6 +49,12 @@ def test_writing_into_a_view_changes_the_run(sim):
     points = sim.points
     sim.fields["velocity"][points[0]] = [1.0, 2.0]
     assert list(sim.fields["velocity"][points[0]]) == [1.0, 2.0]
+
+
+def test_a_callback_runs_after_every_step(sim):
+    seen = []
+    sim.step(4, callback=lambda s: seen.append((s.current_step, s.fields["displacement"].max())))
+    assert [step for step, _ in seen] == [1, 2, 3, 4]
 
 
 def test_unknown_field_names_the_known_ones(sim):

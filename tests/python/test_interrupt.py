@@ -21,7 +21,7 @@ def test_ctrl_c_stops_a_run_at_a_step_and_it_can_go_on(source, tmp_path):
     finally:
         timer.cancel()
     stopped = sim.current_step
-    assert 0 < stopped < 100000 and not sim.done
+    assert 0 <= stopped < 100000 and not sim.done  # step 0 is the initial state: a slow set-up may stop there
     sim.step(3)
     assert sim.current_step == stopped + 3
     del sim  # stops the run at its next step: its summary says so

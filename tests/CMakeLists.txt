@@ -93,11 +93,15 @@ if(PDSIM_PYTHON AND TARGET pdsim_python)
                          "PYTHONDONTWRITEBYTECODE=1")
     if(PDSIM_SANITIZE)
       # The module is built with the sanitizers, the interpreter is not: the
-      # runtime must be loaded first, and leaks of the interpreter itself
-      # are not ours to report.
+      # runtime must be loaded first, and with it the C++ library, whose
+      # __cxa_throw the runtime wraps when it starts (loaded later, by the
+      # module, every C++ throw stops the process in a CHECK).  Leaks of the
+      # interpreter itself are not ours to report.
       execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE pdsim_libasan
                       OUTPUT_STRIP_TRAILING_WHITESPACE)
-      list(APPEND pdsim_python_env "LD_PRELOAD=${pdsim_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE pdsim_libstdcxx
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND pdsim_python_env "LD_PRELOAD=${pdsim_libasan} ${pdsim_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
     endif()
     # From PDSIM_SOURCE_DIR when set (scripts/test.sh: a bare copy of the
     # tracked files), as the GoogleTest suite reads its data.

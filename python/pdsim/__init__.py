@@ -137,7 +137,10 @@ class Simulation:
         self.fields = Fields(self._sim)
 
     def step(self, n=1, callback=None):
-        """Runs n more time steps (fewer at the scene's end); the GIL is released meanwhile.
+        """Runs n more time steps; the GIL is released meanwhile.
+
+        At the scene's last step the run ends, as the command's does (the last
+        frame, summary.json; done becomes True).
 
         callback(sim), when given, is called after each step (it may read fields
         and change loads). Ctrl-C raises KeyboardInterrupt at the end of the step

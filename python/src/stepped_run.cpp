@@ -103,7 +103,15 @@ bool SteppedRun::advance(long n, const InterruptCheck& check) {
     target_ = std::max<long>(reached_, 0) + n;
   }
   cv_.notify_all();
-  return wait(check, !dynamic_);
+  if (!wait(check, !dynamic_)) return false;
+  // At the scene's last step the run ends now, as the command's does: the
+  // last frame, summary.json, done().
+  bool last = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last = !done_ && reached_ >= sim_.summary().steps;
+  }
+  return last ? finish(check) : true;
 }
 
 bool SteppedRun::finish(const InterruptCheck& check) {

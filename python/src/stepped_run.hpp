@@ -38,8 +38,9 @@ class SteppedRun {
   SteppedRun(const SteppedRun&) = delete;
   SteppedRun& operator=(const SteppedRun&) = delete;
 
-  // Dynamics: runs n more steps (fewer at the scene's end).  Returns false
-  // when interrupted: the run then waits at the end of the step it was in.
+  // Dynamics: runs n more steps (fewer at the scene's end; at its end the
+  // run finishes, as finish() does).  Returns false when interrupted: the
+  // run then waits at the end of the step it was in.
   bool advance(long n, const InterruptCheck& check);
   // To the scene's end (its steps, or a static solver's convergence).
   // Returns false when interrupted: dynamics wait at the end of the step

@@ -42,8 +42,10 @@ def test_stepped_run_writes_the_commands_files(source, tmp_path, threads):
     assert sim.current_step == 7
     sim.step(25)
     assert sim.current_step == 32 and not sim.done
-    summary = sim.run()
-    assert sim.done and sim.exit_code == 0
+    sim.step(100)  # past the end: the run ends at its last step, as the command's
+    assert sim.done and sim.current_step == 60
+    summary = sim.run()  # nothing left to run: the summary
+    assert sim.exit_code == 0
     assert summary["status"] == "completed" and summary["steps_completed"] == 60
     for name in SAME_FILES:
         assert filecmp.cmp(tmp_path / "cli" / name, tmp_path / "py" / name, shallow=False), name

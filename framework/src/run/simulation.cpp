@@ -355,7 +355,8 @@ bool Simulation::end_of_step(long step, double t) {
     write_checkpoint(step, t);
   }
   if (progress_) progress_->update(step);
-  if (options_.pause && !options_.pause(step)) stop_requested_ = true;
+  // A stop asked at the last step changes nothing: the run is complete.
+  if (options_.pause && !options_.pause(step) && !last) stop_requested_ = true;
   return !interrupted();
 }
 

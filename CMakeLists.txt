@@ -57,6 +57,19 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage RenderingFreeType)
+# MPI (docs/mpi.md): on where OpenMPI is installed; without it pdsim is one
+# process and everything but `mpirun` works the same.
+find_package(MPI COMPONENTS CXX QUIET)
+option(PDSIM_MPI "Build with MPI, to run under mpirun (docs/mpi.md)" ${MPI_CXX_FOUND})
+if(PDSIM_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "PDSIM_MPI=ON, but no MPI for C++ was found (install libopenmpi-dev, or -DPDSIM_MPI=OFF)")
+endif()
+if(PDSIM_MPI)
+  find_program(PDSIM_MPIEXEC NAMES mpirun mpiexec HINTS ${MPIEXEC_EXECUTABLE})
+  message(STATUS "pdsim: MPI on (MPI ${MPI_CXX_VERSION}), tests through ${PDSIM_MPIEXEC}")
+else()
+  message(STATUS "pdsim: MPI off: one process")
+endif()
 
 include(cmake/PdsimPlugin.cmake)
 

@@ -5,6 +5,8 @@
 #                toml++ nor VTK (cmake/PdsimSdk.cmake installs them).
 #   pdsim_run    the run of one scene: Simulation, boundary conditions, the
 #                stable step, outputs (VTK frames, pictures), checkpoints.
+#   pdsim_parallel  the ranks of an MPI job, or one process (docs/mpi.md):
+#                the only library that links MPI.
 #   pdsim_study  studies, pdsim compare, reports and plots: for the apps and
 #                tests only.
 # Sources stay in their folders; each library takes whole folders of src/.
@@ -85,11 +87,25 @@ target_include_directories(pdsim_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pdsim_run PUBLIC pdsim_core_internal PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS pdsim_run MODULES ${VTK_LIBRARIES})
 
+# pdsim_parallel: the ranks of an MPI job, or one process (pdsim/parallel/ranks.hpp).
+# Only this library includes mpi.h; the others see the interface.
+set(parallel_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/parallel/launcher.cpp)
+if(PDSIM_MPI)
+  list(APPEND parallel_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/parallel/mpi_ranks.cpp)
+else()
+  list(APPEND parallel_sources ${CMAKE_CURRENT_SOURCE_DIR}/src/parallel/single_rank.cpp)
+endif()
+add_library(pdsim_parallel SHARED ${parallel_sources})
+target_link_libraries(pdsim_parallel PUBLIC pdsim_core)
+if(PDSIM_MPI)
+  target_link_libraries(pdsim_parallel PRIVATE MPI::MPI_CXX)
+endif()
+
 pdsim_framework_sources(study_sources study compare)
 add_library(pdsim_study SHARED ${study_sources})
 target_include_directories(pdsim_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Contact sheets read frames and draw with VTK.
-target_link_libraries(pdsim_study PUBLIC pdsim_run PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+target_link_libraries(pdsim_study PUBLIC pdsim_run pdsim_parallel PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS pdsim_study MODULES ${VTK_LIBRARIES})
 
-set_target_properties(pdsim_core pdsim_run pdsim_study PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set_target_properties(pdsim_core pdsim_run pdsim_parallel pdsim_study PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)

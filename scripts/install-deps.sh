@@ -12,6 +12,7 @@ packages=(
   nlohmann-json3-dev                  # summary.json, compare.json
   libnanoflann-dev                    # nearest-seed search of the Voronoi generator
   libgtest-dev libbenchmark-dev       # tests and benchmarks
+  libopenmpi-dev openmpi-bin          # studies over MPI ranks (PDSIM_MPI, docs/mpi.md)
   gnuplot-nox                         # plots of study reports
   python3 python3-pytest              # the study scripts and their tests (tests/scripts/)
   clang libclang-rt-14-dev            # the libFuzzer scene fuzzer

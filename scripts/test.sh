@@ -35,7 +35,12 @@ PDSIM_SOURCE_DIR="$alone/pdsim" ctest --test-dir build --output-on-failure -j"$j
 # examples/plugins/* against it, load them with --plugin-path, check results.
 scripts/sdk_check.sh build
 
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPDSIM_SANITIZE=ON -DPDSIM_BUILD_BENCHMARKS=OFF
+# The sanitizer build is also the build without MPI (PDSIM_MPI=OFF): the
+# suite must pass where MPI is absent, and OpenMPI's own allocations would
+# only add noise to the address sanitizer.  The MPI tests run in the release
+# build above.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPDSIM_SANITIZE=ON -DPDSIM_BUILD_BENCHMARKS=OFF \
+  -DPDSIM_MPI=OFF
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan --output-on-failure -j"$jobs"
 scripts/fuzz.sh "${FUZZ_SECONDS:-30}"

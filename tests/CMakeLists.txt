@@ -81,3 +81,16 @@ if(PDSIM_PYTEST_PYTHON)
              COMMAND bash -c "exec '${PDSIM_PYTEST_PYTHON}' -m pytest -q -p no:cacheprovider \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/scripts/test_ensemble_stats.py\"")
   endif()
 endif()
+
+# MPI (docs/mpi.md, tests/mpi/): input errors on several ranks are reported
+# once.  Through mpirun, as a user runs it; CI runs as root, which OpenMPI
+# refuses unless told.  Not registered in a build without MPI.
+if(PDSIM_MPI AND PDSIM_MPIEXEC)
+  set(pdsim_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+  foreach(np 2 3)
+    add_test(NAME Mpi.InputErrorsOn${np}RanksAreReportedOnce
+             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/errors_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
+    set_tests_properties(Mpi.InputErrorsOn${np}RanksAreReportedOnce
+                         PROPERTIES ENVIRONMENT "${pdsim_mpi_env}" TIMEOUT 120 LABELS mpi)
+  endforeach()
+endif()

@@ -16,6 +16,7 @@ namespace pdsim::cli {
 
 int command_compare(const Registry& registry, const Options& o) {
   install_interrupt_handlers();
+  require_one_rank(o.command);
   if (o.args.size() != 1) throw InputError("pdsim compare: expected one scene file (see pdsim --help)");
   std::vector<std::string> overrides = o.overrides;
   if (o.linear) overrides.push_back("solver.type=cg_static");

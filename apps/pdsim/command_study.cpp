@@ -13,6 +13,7 @@ namespace pdsim::cli {
 
 int command_study(const Registry& registry, const Options& o, const std::vector<std::string>& argv) {
   install_interrupt_handlers();
+  require_one_rank(o.command);
   if (o.args.size() != 1) throw InputError("pdsim study: expected one study file (see pdsim --help)");
   const Study study = load_study(o.args.front(), o.overrides);
   StudyOptions so;

@@ -10,6 +10,9 @@ class Registry;
 
 namespace pdsim::cli {
 
+// `pdsim run`, `pdsim compare` and `pdsim study` take one process for now:
+// under mpirun with several ranks, an InputError (docs/mpi.md).
+void require_one_rank(const std::string& command);
 int command_plugins(const Registry& registry, const Options& o);
 // `pdsim keys`: the framework's own scene keys (plugin sections: `pdsim plugins NAME`).
 int command_keys();

@@ -2,12 +2,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <streambuf>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 
 #include "cli.hpp"
 #include "commands.hpp"
 #include "pdsim/core/errors.hpp"
+#include "pdsim/parallel/ranks.hpp"
 #include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/plugin/registry.hpp"
 #include "pdsim/run/interrupt.hpp"
@@ -57,6 +59,7 @@ int command_check(const Registry& registry, const cli::Options& o) {
 
 int command_run(const Registry& registry, const cli::Options& o) {
   install_interrupt_handlers();
+  cli::require_one_rank(o.command);
   const Scene scene = load_scene(scene_argument(o), o.overrides, registry);
   print_warnings(scene.warnings());
   RunOptions ro;
@@ -104,24 +107,60 @@ int dispatch(const cli::Options& o, Registry& registry, const std::vector<std::s
   return command_run(registry, o);
 }
 
+// A failure that only this rank knows of ends the whole job (docs/mpi.md):
+// the other ranks may be waiting for this one.  An input error is found the
+// same way on every rank, so each ends by itself and rank 0 alone reports it.
+int fail(std::ostream& err, const std::string& message, int code) {
+  if (ranks::count() > 1 && !ranks::is_root()) {
+    err << "pdsim: rank " << ranks::rank() << ": " << message << "\n";
+    err.flush();
+    ranks::abort_all(code);
+  }
+  err << "pdsim: " << message << "\n";
+  return code;
+}
+
+// A stream buffer that drops everything: the other ranks' copies of what
+// rank 0 prints.
+class NullBuffer : public std::streambuf {
+ protected:
+  int overflow(int c) override { return traits_type::not_eof(c); }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // What a rank other than 0 would print repeats rank 0's; its own failures
+  // still reach the terminal (fail()).
+  // Never destroyed: std::cout is flushed after main returns.
+  static auto* const null = new NullBuffer;
+  std::ostream err(std::cerr.rdbuf());
   Registry registry;
   try {
-    return dispatch(cli::parse(argc, argv), registry, std::vector<std::string>(argv, argv + argc));
+    const ranks::Session mpi(&argc, &argv);
+    if (!ranks::is_root()) {
+      std::cout.rdbuf(null);
+      std::cerr.rdbuf(null);
+    }
+    try {
+      return dispatch(cli::parse(argc, argv), registry, std::vector<std::string>(argv, argv + argc));
+    } catch (const InputError& e) {
+      for (const auto& m : e.messages()) std::cerr << m << "\n";
+      if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";
+      return kExitInvalidInput;
+    } catch (const NumericalError& e) {
+      return fail(err, e.what(), kExitNumerical);
+    } catch (const OutputError& e) {
+      return fail(err, std::string("output error: ") + e.what(), kExitFailure);
+    } catch (const std::exception& e) {
+      return fail(err, std::string("error: ") + e.what(), kExitFailure);
+    }
   } catch (const InputError& e) {
-    for (const auto& m : e.messages()) std::cerr << m << "\n";
-    if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";
+    // Before MPI started (a build without MPI under mpirun).
+    for (const auto& m : e.messages()) err << m << "\n";
     return kExitInvalidInput;
-  } catch (const NumericalError& e) {
-    std::cerr << "pdsim: " << e.what() << "\n";
-    return kExitNumerical;
-  } catch (const OutputError& e) {
-    std::cerr << "pdsim: output error: " << e.what() << "\n";
-    return kExitFailure;
   } catch (const std::exception& e) {
-    std::cerr << "pdsim: error: " << e.what() << "\n";
+    err << "pdsim: error: " << e.what() << "\n";
     return kExitFailure;
   }
 }

@@ -1,0 +1,52 @@
+#pragma once
+// The processes of one pdsim command: this process alone, or the ranks of an
+// MPI job started by mpirun (docs/mpi.md).  Built with MPI (PDSIM_MPI) the
+// functions talk to the MPI library; built without it they describe a job of
+// one rank, and sending or receiving is a logic error.  MPI is only started
+// when the launcher (mpirun) asked for it, so a plain `pdsim run` never pays
+// for MPI's start-up.
+#include <string>
+
+namespace pdsim::ranks {
+
+// Whether this build can run on several ranks.
+bool built_with_mpi();
+// This process's rank (0 on one process) and the number of ranks (1).
+int rank();
+int count();
+inline bool is_root() {
+  return rank() == 0;
+}
+
+// A text message from another rank.
+struct Message {
+  int from = -1;
+  std::string text;
+};
+// Sends text to rank `to` under a tag.
+void send(int to, int tag, const std::string& text);
+// Waits for the next message under the tag from any rank.  The wait sleeps
+// between polls, so a rank that only coordinates leaves its core to the
+// ranks that compute (OpenMPI's blocking receive would spin on it).
+Message receive_any(int tag);
+// Ends every rank of the job at once with the exit code: for a failure on
+// one rank that the others cannot know of, so that none of them hangs.
+[[noreturn]] void abort_all(int exit_code);
+
+// Starts MPI where the launcher asked for it and stops it at the end of
+// main(); one per program.  Throws InputError when the launcher asked for
+// several ranks and this build has no MPI: the copies would otherwise run
+// side by side into the same output folder.
+class Session {
+ public:
+  Session(int* argc, char*** argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+};
+
+// The rank count mpirun (or another launcher) asked for, from the
+// environment it gives its processes; 0 when not launched by one.
+int launcher_rank_count();
+
+}  // namespace pdsim::ranks

@@ -1,0 +1,83 @@
+// The ranks of an MPI job (OpenMPI): MPI_COMM_WORLD, text messages.
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "pdsim/parallel/ranks.hpp"
+
+namespace pdsim::ranks {
+
+namespace {
+
+bool g_started = false;
+int g_rank = 0;
+int g_count = 1;
+
+void check(int code, const char* what) {
+  if (code != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+}  // namespace
+
+bool built_with_mpi() {
+  return true;
+}
+int rank() {
+  return g_rank;
+}
+int count() {
+  return g_count;
+}
+
+void send(int to, int tag, const std::string& text) {
+  if (!g_started) throw std::logic_error("ranks::send before MPI started");
+  check(MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD), "MPI_Send");
+}
+
+Message receive_any(int tag) {
+  if (!g_started) throw std::logic_error("ranks::receive_any before MPI started");
+  MPI_Status status;
+  int ready = 0;
+  // Polls with a short sleep: a case takes seconds, so a millisecond of
+  // latency costs nothing, and a waiting rank takes no core.
+  for (;;) {
+    check(MPI_Iprobe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &ready, &status), "MPI_Iprobe");
+    if (ready) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  int size = 0;
+  check(MPI_Get_count(&status, MPI_CHAR, &size), "MPI_Get_count");
+  Message m;
+  m.from = status.MPI_SOURCE;
+  m.text.resize(static_cast<std::size_t>(size));
+  check(MPI_Recv(m.text.data(), size, MPI_CHAR, status.MPI_SOURCE, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+  return m;
+}
+
+void abort_all(int exit_code) {
+  if (g_started) MPI_Abort(MPI_COMM_WORLD, exit_code);
+  std::exit(exit_code);
+}
+
+Session::Session(int* argc, char*** argv) {
+  if (launcher_rank_count() == 0) return;
+  // Only the main thread calls MPI; OpenMP threads compute between calls.
+  int provided = 0;
+  if (MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
+    throw std::runtime_error("MPI_Init_thread failed");
+  }
+  g_started = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &g_count);
+}
+
+Session::~Session() {
+  if (g_started) MPI_Finalize();
+  g_started = false;
+}
+
+}  // namespace pdsim::ranks

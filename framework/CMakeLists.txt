@@ -1,4 +1,4 @@
-# The framework, in three libraries (core <- run <- study):
+# The framework, in four libraries (core <- run, core <- parallel; run and parallel <- study):
 #   pdsim_core   lattice, bonds, kernels, materials, the plugin interfaces and
 #                registry, params, the scene schema and validation, the model.
 #                Plugins link this alone; its installed headers name neither

@@ -83,14 +83,28 @@ if(PDSIM_PYTEST_PYTHON)
 endif()
 
 # MPI (docs/mpi.md, tests/mpi/): input errors on several ranks are reported
-# once.  Through mpirun, as a user runs it; CI runs as root, which OpenMPI
-# refuses unless told.  Not registered in a build without MPI.
+# once, a study spread over 2, 3 and 4 ranks gives the results of one
+# process (compared by a python3 script), and one whose working rank is
+# killed ends without a hang and resumes to those results.  Through mpirun,
+# as a user runs it; CI runs as root, which OpenMPI refuses unless told.  Not
+# registered in a build without MPI.
 if(PDSIM_MPI AND PDSIM_MPIEXEC)
   set(pdsim_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+  set(pdsim_mpi_tests)
   foreach(np 2 3)
     add_test(NAME Mpi.InputErrorsOn${np}RanksAreReportedOnce
              COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/errors_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
-    set_tests_properties(Mpi.InputErrorsOn${np}RanksAreReportedOnce
-                         PROPERTIES ENVIRONMENT "${pdsim_mpi_env}" TIMEOUT 120 LABELS mpi)
+    list(APPEND pdsim_mpi_tests Mpi.InputErrorsOn${np}RanksAreReportedOnce)
   endforeach()
+  if(PDSIM_PYTHON3)
+    foreach(np 2 3 4)
+      add_test(NAME Mpi.StudyOn${np}RanksGivesTheSerialResults
+               COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/study_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
+      list(APPEND pdsim_mpi_tests Mpi.StudyOn${np}RanksGivesTheSerialResults)
+    endforeach()
+    add_test(NAME Mpi.KilledRankEndsTheStudyAndResumeCompletesIt
+             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/kill_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\"")
+    list(APPEND pdsim_mpi_tests Mpi.KilledRankEndsTheStudyAndResumeCompletesIt)
+  endif()
+  set_tests_properties(${pdsim_mpi_tests} PROPERTIES ENVIRONMENT "${pdsim_mpi_env}" TIMEOUT 120 LABELS mpi)
 endif()

@@ -10,8 +10,8 @@ class Registry;
 
 namespace pdsim::cli {
 
-// `pdsim run`, `pdsim compare` and `pdsim study` take one process for now:
-// under mpirun with several ranks, an InputError (docs/mpi.md).
+// `pdsim run` and `pdsim compare` take one process for now: under mpirun
+// with several ranks, an InputError (docs/mpi.md).
 void require_one_rank(const std::string& command);
 int command_plugins(const Registry& registry, const Options& o);
 // `pdsim keys`: the framework's own scene keys (plugin sections: `pdsim plugins NAME`).

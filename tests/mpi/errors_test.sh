@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Input errors under mpirun -np NP: reported once, with the exit code of one
-# process: `pdsim run` of one scene on several ranks (not supported yet,
-# docs/mpi.md).  `mpirun -np 1 pdsim run` gives the energy.csv and crack.csv
-# of a plain run, byte for byte.
+# Input errors under mpirun -np NP: reported once, with the text and the exit
+# code of one process: an invalid study, and `pdsim run` of one scene on
+# several ranks (not supported yet, docs/mpi.md).  `mpirun -np 1 pdsim run`
+# gives the energy.csv and crack.csv of a plain run, byte for byte.
 #   errors_test.sh PDSIM MPIRUN NP
 set -uo pipefail
 pdsim=$1 mpirun=$2 np=$3
@@ -18,6 +18,31 @@ fail() {
 on_ranks() {
   "$mpirun" --oversubscribe -np "$1" "${@:2}"
 }
+
+# A misspelt study key: file:line:column, nothing run.
+printf '[study]\nscene = "tiny.toml"\n[sweep]\n"lattice.horizon_factor" = [2, 3]\n[[plott]]\n' >bad.toml
+"$pdsim" study bad.toml --out serial >serial.log 2>&1
+serial_rc=$?
+on_ranks "$np" "$pdsim" study bad.toml --out ranks >ranks.log 2>&1
+ranks_rc=$?
+cat serial.log ranks.log
+[ "$serial_rc" -eq 2 ] || fail "invalid study exited $serial_rc, not 2"
+[ "$ranks_rc" -eq 2 ] || fail "invalid study on $np ranks exited $ranks_rc, not 2"
+while IFS= read -r line; do
+  [ "$(grep -cxF -- "$line" ranks.log)" -eq 1 ] || fail "not once on $np ranks: $line"
+done <serial.log
+[ ! -e ranks/results.csv ] || fail "an invalid study wrote results.csv"
+
+# Every case of the study invalid: the same.
+printf '[study]\nscene = "tiny.toml"\n[sweep]\n"lattice.horizon_factr" = [2, 3]\n' >keys.toml
+"$pdsim" study keys.toml --out serial2 >serial2.log 2>&1
+serial_rc=$?
+on_ranks "$np" "$pdsim" study keys.toml --out ranks2 >ranks2.log 2>&1
+ranks_rc=$?
+[ "$serial_rc" -eq 2 ] && [ "$ranks_rc" -eq 2 ] || fail "every case invalid: exit $serial_rc / $ranks_rc, not 2 / 2"
+while IFS= read -r line; do
+  [ "$(grep -cxF -- "$line" ranks2.log)" -eq 1 ] || fail "not once on $np ranks: $line"
+done <serial2.log
 
 # One scene on several ranks: an input error, once.
 on_ranks "$np" "$pdsim" run tiny.toml --out run >run.log 2>&1

@@ -12,9 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "case_slots.hpp"
 #include "pdsim/compare/compare_run.hpp"
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
+#include "pdsim/parallel/ranks.hpp"
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/simulation.hpp"
 #include "pdsim/scene/scene.hpp"
@@ -31,31 +33,6 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The scene of a case: as `pdsim run` or `pdsim compare` loads it.  A
-// prvalue, never a copy (a Scene's context points into its own tables).
-Scene load_case_scene(const Study& study, const Registry& registry, const std::vector<std::string>& overrides) {
-  return study.mode == StudyMode::Compare ? load_compare_scene(study.scene, overrides, registry)
-                                          : load_scene(study.scene, overrides, registry);
-}
-
-// Messages about a setting name the study file's line, not the --set text
-// the loader saw.
-std::vector<std::string> relocate(std::vector<std::string> messages, const std::vector<StudySetting>& settings) {
-  for (auto& m : messages) {
-    for (const auto& s : settings) {
-      if (s.where.from_override()) continue;
-      std::string from = "--set '";
-      from.append(s.override_text()).append("'");
-      for (std::size_t at = m.find(from); at != std::string::npos; at = m.find(from, at)) {
-        const std::string to = s.where.str();
-        m.replace(at, from.size(), to);
-        at += to.size();
-      }
-    }
-  }
-  return messages;
 }
 
 // The node at a dotted scene key (arrays of tables by their entries' name).
@@ -163,7 +140,10 @@ std::vector<std::size_t> pareto_front(const std::vector<double>& seconds, const 
   return front;
 }
 
-StudyOutcome run_study(const Study& study, const Registry& registry, const StudyOptions& options, std::ostream& log) {
+namespace {
+
+StudyOutcome run_study_in_slots(const Study& study, const Registry& registry, const StudyOptions& options,
+                                std::ostream& log, CaseSlots* slots) {
   const auto t0 = std::chrono::steady_clock::now();
   StudyOutcome out;
   out.dir = options.out.empty() ? fs::path(study.directory) : fs::path(options.out);
@@ -221,127 +201,37 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
 
   int ran = 0;
   double run_seconds = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (interrupt_signal() != 0) {
-      out.interrupted = true;
-      break;
-    }
+  // Cases finish in any order on several ranks; results.csv lists them in
+  // case order, as one process writes it.
+  auto record = [&](const CaseResult& r) {
+    const auto at =
+        std::find_if(out.results.begin(), out.results.end(), [&](const CaseResult& e) { return e.index > r.index; });
+    out.results.insert(at, r);
+    write_results();
+  };
+
+  // A case's outputs, case.json, its row and its line in the log, once its
+  // runs are over.
+  auto finish_case = [&](std::size_t i, const CaseAttempt& a) {
     const StudyCase& c = study.cases[i];
     const fs::path dir = out.dir / c.folder;
     CaseResult r;
     r.index = c.index;
     r.name = c.name;
     r.folder = c.folder;
-    const std::string counter = "case " + std::to_string(c.index) + "/" + std::to_string(n) + " " + c.name;
-
-    // --resume: a completed run of the same resolved scene stays.
-    const bool same_scene =
-        invalid[i].empty() && !resolved[i].empty() && resolved_body(read_file(dir / "resolved.toml")) == resolved[i];
-    if (options.resume && same_scene && summary_status(dir) == "completed" &&
-        (study.mode == StudyMode::Run || fs::exists(dir / "compare.json"))) {
-      read_case_outputs(dir, r);
-      r.status = "completed";
-      r.resumed = true;
-      ++out.resumed;
-      ++out.completed;
-      out.results.push_back(r);
-      write_results();
-      log << prefix << counter << ": completed before, kept (--resume)\n";
-      continue;
+    r.status = a.status;
+    r.failure = a.failure;
+    r.message = a.message;
+    if (options.verbose) {
+      for (const auto& w : a.warnings) log << "pdsim: warning: " << w << "\n";
     }
-
-    std::string eta;
-    if (ran > 0) {
-      eta = ", ETA " + duration_text(run_seconds / ran * static_cast<double>(n - i));
-    }
-    log << prefix << counter << " (" << settings_text(c) << "), elapsed " << duration_text(seconds_since(t0)) << eta
-        << "\n";
-    log.flush();
-
-    // Nothing of an earlier attempt may look like this one's result.
-    std::error_code ec;
-    for (const char* f : {"summary.json", "compare.json", "case.json"}) fs::remove(dir / f, ec);
-
-    const auto tc = std::chrono::steady_clock::now();
-    int code = kExitOk;
-    std::vector<double> walls;
-    if (!invalid[i].empty()) {
-      r.status = "failed";
-      r.failure = "input";
-      r.message = join(invalid[i], "; ");
-    } else {
-      // repeat = N: N runs into the same folder; the results are the last
-      // one's, the wall time the median of all (timing.hpp).
-      for (int k = 0; k < c.repeat; ++k) {
-        try {
-          const Scene scene = load_case_scene(study, registry, c.overrides());
-          if (options.verbose) {
-            for (const auto& w : scene.warnings()) log << "pdsim: warning: " << w << "\n";
-          }
-          RunOptions ro;
-          ro.out_dir = dir.string();
-          ro.threads = options.threads;
-          ro.quiet = !options.verbose;
-          ro.resume = options.resume && same_scene && k == 0 && fs::is_directory(dir / "checkpoints", ec);
-          // The study owns its case folders: an earlier attempt's (or
-          // repeat's) outputs go.
-          ro.overwrite = !ro.resume;
-          std::vector<std::string> warnings;
-          if (study.mode == StudyMode::Compare) {
-            const CompareOutcome co = run_comparison(scene, registry, ro);
-            code = co.exit_code;
-            warnings = co.warnings;
-          } else {
-            Simulation sim(scene, registry, ro);
-            code = sim.run();
-            const RunSummary& s = sim.summary();
-            for (std::size_t w = scene.warnings().size(); w < s.warnings.size(); ++w) warnings.push_back(s.warnings[w]);
-          }
-          if (options.verbose) {
-            for (const auto& w : warnings) log << "pdsim: warning: " << w << "\n";
-          }
-          if (code == kExitNotConverged) {
-            // A failed case, not a stop: the study goes on.
-            r.status = "failed";
-            r.failure = "not_converged";
-            r.message = "the static solver stopped above its tolerance (solver.allow_unconverged = false)";
-            code = kExitOk;
-          } else {
-            r.status = code == kExitOk ? "completed" : "interrupted";
-          }
-        } catch (const InputError& e) {
-          r.status = "failed";
-          r.failure = "input";
-          r.message = join(relocate(e.messages(), c.settings), "; ");
-        } catch (const NumericalError& e) {
-          r.status = "failed";
-          r.failure = "numerical";
-          r.message = e.what();
-        } catch (const OutputError& e) {
-          r.status = "failed";
-          r.failure = "output";
-          r.message = e.what();
-        } catch (const std::exception& e) {
-          r.status = "failed";
-          r.failure = "error";
-          r.message = e.what();
-        }
-        if (r.status != "completed" || c.repeat == 1) break;
-        CaseResult once;
-        if (read_case_outputs(dir, once)) {
-          if (const auto w = once.metrics.find("wall_seconds"); w != once.metrics.end()) {
-            walls.push_back(std::strtod(w->second.c_str(), nullptr));
-          }
-        }
-      }
-    }
-    r.case_seconds = seconds_since(tc);
+    r.case_seconds = a.seconds;
     read_case_outputs(dir, r);
-    if (!walls.empty() && r.status == "completed") {
-      r.metrics["wall_seconds"] = format_real(median(walls));
-      r.metrics["wall_seconds_min"] = format_real(*std::min_element(walls.begin(), walls.end()));
-      r.metrics["wall_seconds_max"] = format_real(*std::max_element(walls.begin(), walls.end()));
-      r.metrics["repeats"] = std::to_string(walls.size());
+    if (!a.walls.empty() && r.status == "completed") {
+      r.metrics["wall_seconds"] = format_real(median(a.walls));
+      r.metrics["wall_seconds_min"] = format_real(*std::min_element(a.walls.begin(), a.walls.end()));
+      r.metrics["wall_seconds_max"] = format_real(*std::max_element(a.walls.begin(), a.walls.end()));
+      r.metrics["repeats"] = std::to_string(a.walls.size());
     }
     ++ran;
     run_seconds += r.case_seconds;
@@ -359,8 +249,7 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
         ++out.failed;
       }
     }
-    out.results.push_back(r);
-    write_results();
+    record(r);
 
     std::string line = prefix + "case " + std::to_string(c.index) + "/" + std::to_string(n) + ": " + r.status;
     if (r.status == "failed") {
@@ -378,10 +267,71 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
     }
     log << line << "\n";
     log.flush();
-    if (code != kExitOk || interrupt_signal() != 0) {
-      out.interrupted = true;
-      break;
+    if (a.code != kExitOk || interrupt_signal() != 0) out.interrupted = true;
+  };
+
+  // Hands case i to a slot, unless it is kept (--resume) or invalid, which
+  // are recorded at once.
+  auto start_case = [&](std::size_t i) {
+    const StudyCase& c = study.cases[i];
+    const fs::path dir = out.dir / c.folder;
+    const std::string counter = "case " + std::to_string(c.index) + "/" + std::to_string(n) + " " + c.name;
+
+    // --resume: a completed run of the same resolved scene stays.
+    const bool same_scene =
+        invalid[i].empty() && !resolved[i].empty() && resolved_body(read_file(dir / "resolved.toml")) == resolved[i];
+    if (options.resume && same_scene && summary_status(dir) == "completed" &&
+        (study.mode == StudyMode::Run || fs::exists(dir / "compare.json"))) {
+      CaseResult r;
+      r.index = c.index;
+      r.name = c.name;
+      r.folder = c.folder;
+      read_case_outputs(dir, r);
+      r.status = "completed";
+      r.resumed = true;
+      ++out.resumed;
+      ++out.completed;
+      record(r);
+      log << prefix << counter << ": completed before, kept (--resume)\n";
+      return;
     }
+
+    std::string eta;
+    if (ran > 0) {
+      eta = ", ETA " +
+            duration_text(run_seconds / ran * static_cast<double>(n - i) / static_cast<double>(slots->slots()));
+    }
+    log << prefix << counter << " (" << settings_text(c) << "), elapsed " << duration_text(seconds_since(t0)) << eta
+        << "\n";
+    log.flush();
+
+    // Nothing of an earlier attempt may look like this one's result.
+    std::error_code ec;
+    for (const char* f : {"summary.json", "compare.json", "case.json"}) fs::remove(dir / f, ec);
+
+    if (!invalid[i].empty()) {
+      CaseAttempt a;
+      a.status = "failed";
+      a.failure = "input";
+      a.message = join(invalid[i], "; ");
+      finish_case(i, a);
+      return;
+    }
+    slots->start(CaseJob{i, dir, options.resume && same_scene});
+  };
+
+  std::size_t next = 0;
+  for (;;) {
+    while (!out.interrupted && next < n && slots->has_free_slot()) {
+      if (interrupt_signal() != 0) {
+        out.interrupted = true;
+        break;
+      }
+      start_case(next++);
+    }
+    if (slots->running() == 0) break;
+    const FinishedCase f = slots->next_finished();
+    finish_case(f.index, f.attempt);
   }
   if (out.results.empty()) write_results();
 
@@ -397,6 +347,7 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
   } else {
     out.exit_code = out.failed > 0 ? kExitFailure : kExitOk;
   }
+  slots->finish(out.exit_code);
   std::string summary = prefix + std::to_string(out.completed) + " of " + std::to_string(n) + " cases completed";
   if (out.resumed > 0) summary.append(" (").append(std::to_string(out.resumed)).append(" kept from before)");
   if (out.failed > 0) summary.append(", ").append(std::to_string(out.failed)).append(" failed");
@@ -406,6 +357,21 @@ StudyOutcome run_study(const Study& study, const Registry& registry, const Study
   log << summary << "\n";
   for (const auto& note : out.notes) log << prefix << "note: " << note << "\n";
   return out;
+}
+
+}  // namespace
+
+StudyOutcome run_study(const Study& study, const Registry& registry, const StudyOptions& options, std::ostream& log) {
+  // The cases run in slots (case_slots.hpp): here one at a time, or on the
+  // other ranks of an MPI job while this one (rank 0) records them.
+  const std::unique_ptr<CaseSlots> slots = ranks::count() > 1 ? rank_slots() : local_slots(study, registry, options);
+  try {
+    return run_study_in_slots(study, registry, options, log, slots.get());
+  } catch (const InputError&) {
+    // Found before any case ran: the other ranks end with the same code.
+    slots->finish(kExitInvalidInput);
+    throw;
+  }
 }
 
 }  // namespace pdsim

@@ -38,8 +38,15 @@ struct StudyOutcome {
 
 // Throws InputError when the base scene (with the fixed settings) is
 // invalid, or when every case is; OutputError when the directory cannot be
-// written.  Progress goes to `log`.
+// written.  Progress goes to `log`.  On rank 0 of an MPI job of several
+// ranks the cases run on the other ranks (serve_study_cases), one case per
+// rank at a time, as each comes free; this rank hands out and records.
 StudyOutcome run_study(const Study& study, const Registry& registry, const StudyOptions& options, std::ostream& log);
+
+// On ranks 1..N-1 of an MPI job (docs/mpi.md): runs the cases that rank 0's
+// run_study hands out, one at a time, until it says the study is over;
+// returns the study's exit code, which rank 0's run_study also ends with.
+int serve_study_cases(const Study& study, const Registry& registry, const StudyOptions& options);
 
 // The runs with the lowest error for their cost: no other run is both as
 // fast and as accurate (and better in one).  Indices into the points,

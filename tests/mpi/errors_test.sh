@@ -7,14 +7,8 @@
 set -uo pipefail
 pdsim=$1 mpirun=$2 np=$3
 here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/pdsim-mpi-errors.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cp "$here/tiny.toml" "$work/"
-cd "$work"
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+# shellcheck source=scratch.sh
+source "$here/scratch.sh" errors
 on_ranks() {
   "$mpirun" --oversubscribe -np "$1" "${@:2}"
 }

@@ -6,14 +6,8 @@
 set -uo pipefail
 pdsim=$1 mpirun=$2
 here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/pdsim-mpi-kill.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cp "$here/tiny.toml" "$work/"
-cd "$work"
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+# shellcheck source=scratch.sh
+source "$here/scratch.sh" kill
 printf '[study]\nscene = "tiny.toml"\n[set]\n"solver.steps" = 2000\n"output.every" = 1000\n[sweep]\n"lattice.horizon_factor" = [2, 3, 4]\n' >kill.toml
 
 "$pdsim" study kill.toml --out serial --threads 1 >serial.log 2>&1 || fail "serial study: $(cat serial.log)"

@@ -8,14 +8,8 @@
 set -uo pipefail
 pdsim=$1 mpirun=$2 np=$3
 here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/pdsim-mpi-study.XXXXXX")
-trap 'rm -rf "$work"' EXIT
-cp "$here/tiny.toml" "$here/study.toml" "$work/"
-cd "$work"
-fail() {
-  echo "FAIL: $*"
-  exit 1
-}
+# shellcheck source=scratch.sh
+source "$here/scratch.sh" study study.toml
 
 "$pdsim" study study.toml --out serial --threads 1 >serial.log 2>&1
 serial_rc=$?

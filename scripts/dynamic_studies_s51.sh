@@ -19,7 +19,9 @@
 #   scripts/dynamic_studies_s51.sh s51_notches     # some of them
 #
 # Environment: BUILD (default build-dyn51), THREADS (OpenMP threads per
-# run, default 1, so that wall times compare), KEEP_ALL=1 keeps every
+# run, default 1, so that wall times compare), RESUME=1 goes on with the
+# cases already done in an interrupted study instead of starting it afresh
+# (its wall time is then that of the rest only), KEEP_ALL=1 keeps every
 # per-case file.  Cost on one idle core, roughly: 10 min (convergence, most
 # of it the two m = 6 runs), 5 min (notches), 3 min (m = 4 check), 1.5 min
 # (bb against osb); on the shared 2-core machine they took 33, 26, 4.7 and
@@ -42,11 +44,12 @@ status=0
 for s in "${studies[@]}"; do
   out="$results/$s"
   echo "== $s -> $out"
-  rm -rf "$out"
+  resume=()
+  if [[ "${RESUME:-0}" == 1 ]]; then resume=(--resume); else rm -rf "$out"; fi
   start=$(date +%s)
   # Exit 1: the study ran, some case failed (recorded in its report; the
   # bb_cubic plane-stress cases at 0 and 45 deg fail by design).
-  "$BUILD/bin/pdsim" study "share/studies/$s.toml" --out "$out" --threads "$THREADS" || status=$?
+  "$BUILD/bin/pdsim" study "share/studies/$s.toml" --out "$out" --threads "$THREADS" "${resume[@]}" || status=$?
   echo "== $s: $(( $(date +%s) - start )) s wall"
   if [[ "${KEEP_ALL:-0}" != 1 ]]; then
     find "$out/cases" -type f ! -path '*/probes/*' ! -name damage.png ! -name summary.json \

@@ -5,8 +5,12 @@
 #   s52_seeds   8 seeds x [-45, 45] / [-10, 10] deg x energy / moment (32 runs)
 # then scripts/ensemble_stats.py writes each study's ensemble.md (means,
 # 95 % intervals, verdicts) from results.csv and the cases' crack.csv.
+# Any other dynamic study named on the command line runs the same way, with
+# its CPU time recorded; it gets an ensemble.md where
+# share/studies/claims/<study>.toml exists:
+#   s43_delta_fine  the s43 delta series at delta <= 0.3 mm (24 runs)
 #
-#   scripts/dynamic_studies_seeds.sh [STUDY...]     default: both
+#   scripts/dynamic_studies_seeds.sh [STUDY...]     default: the two ensembles
 #
 # Environment: BUILD (default build), THREADS (per run, default 1).
 # Kept per case: damage.png, summary.json, crack.csv, crack_path.csv,
@@ -43,6 +47,8 @@ sys.exit(rc)
 PY
   find "$out/cases" -type f ! -name damage.png ! -name summary.json ! -name crack.csv ! -name crack_path.csv \
     ! -name case.json ! -name resolved.toml -delete
-  python3 scripts/ensemble_stats.py "$out" "share/studies/claims/${s}.toml"
+  if [[ -f "share/studies/claims/${s}.toml" ]]; then
+    python3 scripts/ensemble_stats.py "$out" "share/studies/claims/${s}.toml"
+  fi
 done
 [[ "$status" -le 1 ]] && exit 0 || exit "$status"

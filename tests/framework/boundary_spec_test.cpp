@@ -21,6 +21,16 @@ std::string all_errors(const Diagnostics& diag) {
   return out;
 }
 
+// Every error a typed reader (read_boundary_spec, read_no_fail_spec) finds in
+// one table given as TOML text, placed at `key`.
+template <class Reader>
+std::string errors_reading(Reader read, const std::string& text, const std::string& key) {
+  const toml::table t = parse_toml_text(text, "test.toml");
+  Diagnostics diag;
+  read(params_from_toml(&t, &t, key, "test.toml"), diag);
+  return all_errors(diag);
+}
+
 TEST(TypedBoundaries, TheTinySceneGivesEnumsAndNumbers) {
   const Scene scene = scene_from_text(tiny_scene());
   const auto& b = scene.boundaries();
@@ -50,10 +60,7 @@ TEST(TypedBoundaries, SideNamesRoundTrip) {
 // at their place, instead of making a Fixed boundary of them.
 TEST(TypedBoundaries, UnknownTypeAndSideAreInputErrorsAtTheirKeys) {
   const std::string text = "name = \"x\"\ntype = \"spring\"\nside = \"middle\"\n";
-  const toml::table t = parse_toml_text(text, "test.toml");
-  Diagnostics diag;
-  read_boundary_spec(params_from_toml(&t, &t, "boundary.x", "test.toml"), diag);
-  const std::string a = all_errors(diag);
+  const std::string a = errors_reading(read_boundary_spec, text, "boundary.x");
   EXPECT_CONTAINS(a, position_of(text, "\"spring\"") + ": key 'boundary.x.type': boundary type 'spring' is not one of");
   EXPECT_CONTAINS(a, position_of(text, "\"middle\"") + ": key 'boundary.x.side': 'middle' is not an edge");
 }
@@ -78,6 +85,8 @@ TEST(TypedBoundaries, NoFailZonesAreTyped) {
 // is reachable from --set.
 TEST(TypedBoundaries, NoFailDepthInHorizonsFollowsTheHorizon) {
   const std::string damage = "\n[damage]\ntype = \"critical_stretch\"\ncritical_stretch = 0.01\n";
+  const std::string grip =
+      tiny_scene() + damage + "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = 1.0\n";
   const auto marked = [](const Scene& scene) {
     auto model = Model::build(scene, plugins(), ModelNeeds{true});
     std::size_t n = 0;
@@ -86,8 +95,7 @@ TEST(TypedBoundaries, NoFailDepthInHorizonsFollowsTheHorizon) {
   };
   const Scene metres =
       scene_from_text(tiny_scene() + damage + "[[damage.no_fail]]\nside = \"right\"\nwidth = 3.0e-3\n");
-  const Scene horizons = scene_from_text(
-      tiny_scene() + damage + "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = 1.0\n");
+  const Scene horizons = scene_from_text(grip);
   EXPECT_EQ(horizons.no_fail_zones().at(0).depth(3.0e-3), 3.0e-3);
   const std::size_t one = marked(metres);
   EXPECT_EQ(one, 30u);
@@ -95,23 +103,15 @@ TEST(TypedBoundaries, NoFailDepthInHorizonsFollowsTheHorizon) {
   // m = 3 -> 4.2 at the same dx: the strip deepens with delta, 3 -> 4.2 mm.
   // The columns sit at x = 0.5 mm + i mm, 10 rows each: 3 columns lie within
   // 3 mm of the right edge (x = 20 mm), 4 within 4.2 mm.
-  const Scene wider = scene_from_text(tiny_scene() + damage +
-                                          "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = "
-                                          "1.0\n",
-                                      {"lattice.horizon_factor=4.2"});
+  const Scene wider = scene_from_text(grip, {"lattice.horizon_factor=4.2"});
   EXPECT_EQ(marked(wider), 40u);
-  const Scene by_name = scene_from_text(
-      tiny_scene() + damage + "[[damage.no_fail]]\nname = \"grip\"\nside = \"right\"\nwidth_horizons = 1.0\n",
-      {"damage.no_fail.grip.width_horizons=1.4"});
+  const Scene by_name = scene_from_text(grip, {"damage.no_fail.grip.width_horizons=1.4"});
   EXPECT_EQ(marked(by_name), marked(wider));
 }
 
 TEST(TypedBoundaries, NoFailDepthInHorizonsNeedsASideAndNoWidth) {
   const std::string text = "region = { min = [0.0, 0.0], max = [1.0, 1.0] }\nwidth = 1.0e-3\nwidth_horizons = 1.0\n";
-  const toml::table t = parse_toml_text(text, "test.toml");
-  Diagnostics diag;
-  read_no_fail_spec(params_from_toml(&t, &t, "damage.no_fail.0", "test.toml"), diag);
-  const std::string a = all_errors(diag);
+  const std::string a = errors_reading(read_no_fail_spec, text, "damage.no_fail.0");
   EXPECT_CONTAINS(a, position_of(text, "1.0\n") + ": key 'damage.no_fail.0.width_horizons': a depth needs a side");
   EXPECT_CONTAINS(a, "key 'damage.no_fail.0.width_horizons': give one of 'width' (m) and 'width_horizons'");
 }

@@ -128,11 +128,15 @@ void ForceArgs(benchmark::internal::Benchmark* b) {
 // polycrystal scene at 250 x 250 points, m = 6, osb_cubic with damage.
 // Variant 0 is the configuration itself; 1 and 2 take out the grains or the
 // pre-cracks, to see what each costs.  Second argument: the surface
-// correction (0 energy, the scene's, 1 moment).
+// correction (0 energy, the scene's, 1 moment).  Third: the layout of the
+// shallow bonds' coefficients (lattice.shallow_bonds: 0 auto, 1 pieces, 2
+// arrays).
 void BM_S43(benchmark::State& state) {
   static const std::string scene_path = std::string(PDSIM_SOURCE_DIR) + "/share/scenes/paper/s43_fe_poly_dynamic.toml";
   std::vector<std::string> overrides{"lattice.spacing=2e-5",
                                      std::string("corrections.surface=") + kSurfaces[state.range(1)]};
+  const char* layouts[] = {"auto", "pieces", "arrays"};
+  overrides.push_back(std::string("lattice.shallow_bonds=") + layouts[state.range(2)]);
   if (state.range(0) == 1) overrides.push_back("microstructure.grains=1");
   if (state.range(0) == 2) {
     overrides.push_back("crack.top.from=[0.0, 3.0e-3]");  // outside the body: cuts no bond
@@ -140,7 +144,7 @@ void BM_S43(benchmark::State& state) {
     overrides.push_back("crack.bottom.from=[0.0, -3.0e-3]");
     overrides.push_back("crack.bottom.to=[0.0, -2.9e-3]");
   }
-  state.SetLabel(std::string("osb_cubic s43 ") + kSurfaces[state.range(1)]);
+  state.SetLabel(std::string("osb_cubic s43 ") + kSurfaces[state.range(1)] + " " + layouts[state.range(2)]);
   Fixture f;
   f.scene = std::make_unique<Scene>(load_scene(scene_path, overrides, registry()));
   f.model = Model::build(*f.scene, registry(), ModelNeeds{true});
@@ -155,9 +159,13 @@ void BM_S43(benchmark::State& state) {
     benchmark::DoNotOptimize(f.model->fields.fx.data());
   }
   report(state, *f.model);
-  std::size_t deep = 0;
-  for (const auto& s : f.model->bonds.segments) deep += s.deep ? s.length : 0;
+  std::size_t deep = 0, pieced = 0;
+  for (const auto& s : f.model->bonds.segments) {
+    deep += s.deep ? s.length : 0;
+    pieced += s.pieced ? s.length : 0;
+  }
   state.counters["deep_fraction"] = static_cast<double>(deep) / f.model->points.size();
+  state.counters["pieced_fraction"] = static_cast<double>(pieced) / f.model->points.size();
 }
 
 BENCHMARK(BM_Force)->Apply(ForceArgs);
@@ -168,7 +176,15 @@ BENCHMARK(BM_ForceCorrection)
     ->Args({1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_S43)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_S43)
+    ->Args({0, 0, 0})
+    ->Args({0, 1, 0})
+    ->Args({1, 0, 0})
+    ->Args({2, 0, 0})
+    ->Args({0, 0, 1})
+    ->Args({0, 0, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_LinearForce)->Args({1, 250, 60, 0})->Args({2, 250, 60, 0})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -7,6 +7,9 @@
 # Each scene runs short (dynamics: 40 steps, statics: 300 iterations with
 # allow_unconverged) on one thread (BITWISE_THREADS=N for N), so the
 # whole check takes about a minute.
+# BITWISE_IGNORE_MEMORY=1 leaves out summary.json's memory figures (keys
+# ending in "bytes"), for a change of the data layout that must not change
+# any result.
 # Default scenes: every share/scenes/**/*.toml.  Exit 0 when all match,
 # 1 when any differs (the differing files are listed) or does not run.
 set -euo pipefail
@@ -46,12 +49,14 @@ digest() {
   (cd "$dir" && find . -type f ! -name summary.json ! -name resolved.toml ! -name '*.png' \
        ! -name 'checkpoint*' -print0 | sort -z | xargs -0 -r sha256sum)
   python3 - "$dir/summary.json" <<'EOF'
-import json, sys
+import json, os, sys
+ignore_memory = os.environ.get("BITWISE_IGNORE_MEMORY") == "1"
 def strip(v):
     if isinstance(v, dict):
         return {k: strip(x) for k, x in v.items()
                 if not any(t in k for t in ("seconds", "wall", "time_per", "rate", "host",
-                                             "date", "version", "threads_used", "per_second"))}
+                                             "date", "version", "threads_used", "per_second"))
+                and not (ignore_memory and k.endswith("bytes"))}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v
@@ -81,7 +86,7 @@ for scene in "${scenes[@]}"; do
     echo "bitwise_check: $name identical ($(wc -l <"$work/after.$name.digest") files)"
   else
     echo "bitwise_check: $name DIFFERS:"
-    diff "$work/before.$name.digest" "$work/after.$name.digest" | sed 's/^/  /' | cut -c1-160 | head -20
+    { diff "$work/before.$name.digest" "$work/after.$name.digest" || true; } | sed 's/^/  /' | cut -c1-160 | head -20
     failed=1
   fi
 done

@@ -128,6 +128,63 @@ TEST(KernelPaths, NeighbourListGivesTheStencilForces) {
   }
 }
 
+std::size_t pieced_points(const Model& m) {
+  std::size_t n = 0;
+  for (const auto& s : m.bonds.segments) n += s.pieced ? s.length : 0;
+  return n;
+}
+
+// The two layouts of the shallow bonds' coefficients (pieces of a table of
+// the (offset, class, class) triples, or per-bond arrays) hold the same
+// values, so the forces and the broken bonds are bitwise the same; the
+// pieces take less memory.  With and without bond state (the kernels tell a
+// missing bond by its alive bit, or by its zero stiffness).
+TEST(KernelPaths, ShallowBondLayoutsGiveBitwiseIdenticalForces) {
+  struct Case {
+    std::string material;
+    std::vector<std::string> set;
+    bool damage;
+  };
+  for (const Case& k : {Case{"osb_cubic", {"corrections.surface=energy"}, true}, Case{"osb_cubic", {}, true},
+                        Case{"bb_cubic", {}, true}, Case{"osb_cubic", {"corrections.surface=energy"}, false},
+                        Case{"bb_cubic", {"corrections.surface=energy"}, false}}) {
+    SCOPED_TRACE(k.material + (k.set.empty() ? "" : " " + k.set[0]) + (k.damage ? " damage" : " no damage"));
+    std::string text = cracked_polycrystal(k.material);
+    if (!k.damage) {
+      const std::string damage = "[damage]\ntype = \"critical_stretch\"\n";
+      text.replace(text.find(damage), damage.size(), "");
+      text.replace(text.find("[[crack]]"), text.find("[material]") - text.find("[[crack]]"), "");
+    }
+    std::vector<std::string> pieces_set = k.set, arrays_set = k.set;
+    pieces_set.push_back("lattice.shallow_bonds=pieces");
+    arrays_set.push_back("lattice.shallow_bonds=arrays");
+    auto pieces = model_from_text(text, true, pieces_set);
+    auto arrays = model_from_text(text, true, arrays_set);
+    ASSERT_EQ(pieces->bonds.has_bond_state, k.damage);
+    ASSERT_GT(pieced_points(*pieces), pieces->points.size() / 2);
+    ASSERT_EQ(pieced_points(*arrays), 0u);
+    EXPECT_LT(pieces->bonds.coef.bytes(), arrays->bonds.coef.bytes());
+    for (Model* m : {pieces.get(), arrays.get()}) {
+      for (auto c : m->points) {
+        const Vec2 x = m->grid.position(c);
+        m->fields.ux[c] = 2e-2 * x.x * (1.0 + 200.0 * x.y) - 1e-2 * x.y;
+        m->fields.uy[c] = 1e-6 * std::sin(2000.0 * x.x) + 1e-2 * x.x;
+      }
+      m->internal_force(k.damage);
+    }
+    EXPECT_TRUE(bitwise_equal(pieces->fields.fx, arrays->fields.fx));
+    EXPECT_TRUE(bitwise_equal(pieces->fields.fy, arrays->fields.fy));
+    std::size_t broken_p = 0, broken_a = 0, inter_p = 0, inter_a = 0;
+    pieces->broken_bond_counts(broken_p, inter_p);
+    arrays->broken_bond_counts(broken_a, inter_a);
+    if (k.damage) {
+      EXPECT_GT(broken_p, 0u);
+    }
+    EXPECT_EQ(broken_p, broken_a);
+    EXPECT_EQ(inter_p, inter_a);
+  }
+}
+
 // Allocate only what the scene needs: a damage-free scene without
 // pre-cracks holds no bond state, a static one no velocities.
 TEST(KernelPaths, DamageFreeSceneHoldsNoBondState) {

@@ -56,6 +56,7 @@ template <bool Linear, class Bond>
 template <bool Linear>
 struct Dilatation {
   static constexpr int kSums = 1;
+  static constexpr unsigned kReads = channel_bit(Channel::Dilatation);
   FieldView f;
   const PointWeights& weights;
   double D;

@@ -2,8 +2,11 @@
 // coefficient channels, alive bits and the neighbour list, each built by a
 // function of its own.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <unordered_map>
 
 #include "model_builder.hpp"
 #include "pdsim/core/errors.hpp"
@@ -16,8 +19,40 @@ namespace {
 // A short deep run between shallow points costs more in loop start-up than
 // its table saves.
 constexpr int kMinDeepRun = 48;
+// A shallow segment is pieced (lattice.shallow_bonds = "auto") when its
+// pieces are on average at least this long: shorter pieces cost more to
+// expand than per-bond arrays cost to read (the s43 benchmark, 250 x 250
+// points and m = 6, has pieces 8 points long and is 10 % slower with them;
+// docs/performance.md).
+constexpr int kMinMeanPiece = 16;
+
+struct ClassKeyHash {
+  std::size_t operator()(const std::vector<std::uint64_t>& key) const {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (std::uint64_t v : key) h = (h ^ v) * 0x100000001b3ull + (h >> 29);
+    return static_cast<std::size_t>(h);
+  }
+};
+
+// A pool entry: the coefficients of bonds at one offset between two classes.
+struct PoolKey {
+  int o, ck, cj;
+  bool operator==(const PoolKey&) const = default;
+};
+struct PoolKeyHash {
+  std::size_t operator()(const PoolKey& k) const {
+    const std::uint64_t h =
+        (static_cast<std::uint64_t>(k.ck) << 32 | static_cast<std::uint32_t>(k.cj)) * 0x9e3779b97f4a7c15ull +
+        static_cast<std::uint64_t>(k.o);
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+};
 
 }  // namespace
+
+struct ModelBuilder::PiecePool {
+  std::unordered_map<PoolKey, std::uint32_t, PoolKeyHash> entry;
+};
 
 ModelBuilder::BondValues ModelBuilder::bond_coefs(std::ptrdiff_t k, int o) const {
   const Stencil& st = m_->bonds.stencil;
@@ -88,7 +123,8 @@ ModelBuilder::PointClasses ModelBuilder::classify_points() const {
   PointClasses pc;
   pc.bulk.assign(cells, 0);
   pc.table_of.assign(cells, -1);
-  std::vector<unsigned char> cut(cells, 0);
+  pc.cut.assign(cells, 0);
+  std::vector<unsigned char>& cut = pc.cut;
   for (auto c : m_->points) {
     bool all = true;
     for (int o = 0; o < n && all; ++o) all = bond_exists(*m_, c, o);
@@ -144,7 +180,11 @@ void ModelBuilder::merge_short_deep_runs(std::vector<int>& table_of) const {
 // the bulk part of a row has every bond, so with all of them alive it takes
 // the unmasked loop, while the points by a free surface (whose missing
 // neighbours clear their alive bits) would otherwise make the whole row
-// masked.  Then the offsets of each segment's coefficients and alive bits.
+// masked.  For the same reason they are cut where a pre-crack starts or
+// stops cutting a point's bonds: only the points by the crack take the
+// masked loop (the s43 benchmark 5 % faster).  Then the layout of each
+// shallow segment (pieces or arrays) and the offsets of its coefficients
+// and alive bits.
 void ModelBuilder::cut_segments(const PointClasses& pc) {
   const Grid& g = m_->grid;
   BondSystem& B = m_->bonds;
@@ -165,7 +205,7 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
       int len = 0;
       while (i + len < g.nx() && len < kMaxSegmentLength) {
         const auto cc = g.index(i + len, j);
-        if (!g.exists(cc) || pc.table_of[cc] != s.table || pc.bulk[cc] != pc.bulk[c]) break;
+        if (!g.exists(cc) || pc.table_of[cc] != s.table || pc.bulk[cc] != pc.bulk[c] || pc.cut[cc] != pc.cut[c]) break;
         ++len;
       }
       s.length = len;
@@ -175,11 +215,15 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
     }
   }
   const std::size_t n = B.stencil.size();
-  std::size_t coef_size = 0, bit_words = 0;
+  std::size_t coef_size = 0, bit_words = 0, pieces = 0;
   for (auto& s : B.segments) {
     if (!s.deep) {
-      s.coef = coef_size;
-      coef_size += n * s.length;
+      const int count = count_pieces(pc, s);
+      s.pieced =
+          B.shallow_layout == ShallowLayout::Pieces ||
+          (B.shallow_layout == ShallowLayout::Auto && static_cast<std::size_t>(kMinMeanPiece) * count <= n * s.length);
+      s.coef = s.pieced ? pieces : coef_size;
+      (s.pieced ? pieces : coef_size) += s.pieced ? count : n * s.length;
     }
     if (B.has_bond_state) {
       s.bits = bit_words;
@@ -190,6 +234,94 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
     if (B.channels.has(static_cast<Channel>(q))) B.coef.shallow[q].assign(coef_size, 0.0);
   }
   if (B.has_bond_state) B.alive.assign(bit_words, 0);
+  B.coef.pieces.reserve(pieces);
+  B.coef.pool.assign(kChannelCount, 0.0);  // entry 0: the void bond
+}
+
+// The bond class of every point (bond_system.hpp): bond_coefs reads of an
+// end its grain, its no-fail flag and its correction factors and weights,
+// and nothing else, so two points equal in all of these, bitwise, give
+// equal coefficients to their bonds at equal offsets.
+void ModelBuilder::assign_bond_classes(PointClasses& pc) const {
+  std::vector<const std::vector<double>*> values;  // the per-cell values bond_coefs reads
+  for (int a = 0; a < 2; ++a) {
+    if (!factors_.dilatation[a].empty()) values.push_back(&factors_.dilatation[a]);
+    for (const auto& t : factors_.terms[a]) {
+      if (!t.empty()) values.push_back(&t);
+    }
+  }
+  const PointWeights& w = m_->bonds.weights;
+  for (const auto& v : w.h) {
+    if (!v.empty()) values.push_back(&v);
+  }
+  for (const auto& v : w.g) {
+    if (!v.empty()) values.push_back(&v);
+  }
+  std::unordered_map<std::vector<std::uint64_t>, int, ClassKeyHash> classes;
+  std::vector<std::uint64_t> key(2 + values.size());
+  pc.bond_class.assign(m_->grid.cells(), -1);
+  for (auto c : m_->points) {
+    key[0] = static_cast<std::uint64_t>(m_->grain_of(c));
+    key[1] = !m_->no_fail.empty() && m_->no_fail[c];
+    for (std::size_t q = 0; q < values.size(); ++q) key[2 + q] = std::bit_cast<std::uint64_t>((*values[q])[c]);
+    pc.bond_class[c] = classes.try_emplace(key, static_cast<int>(classes.size())).first->second;
+  }
+  pc.class_count = static_cast<int>(classes.size());
+}
+
+namespace {
+
+// The classes at the two ends of bond (k, o), as one value: 0 for a bond
+// that does not exist (every such bond has the void coefficients).
+std::uint64_t end_classes(const Model& m, const std::vector<int>& bond_class, std::ptrdiff_t k, int o) {
+  if (!bond_exists(m, k, o)) return 0;
+  const std::ptrdiff_t j = k + m.bonds.stencil.lin[o];
+  return static_cast<std::uint64_t>(bond_class[k] + 1) << 32 | static_cast<std::uint32_t>(bond_class[j] + 1);
+}
+
+}  // namespace
+
+// The pieces a shallow segment would have: per offset, the runs of points
+// whose bonds join the same two classes.
+int ModelBuilder::count_pieces(const PointClasses& pc, const Segment& s) const {
+  int pieces = 0;
+  for (int o = 0; o < m_->bonds.stencil.size(); ++o) {
+    std::uint64_t previous = ~std::uint64_t{0};
+    for (int i = 0; i < s.length; ++i) {
+      const std::uint64_t ends = end_classes(*m_, pc.bond_class, s.cell0 + i, o);
+      pieces += ends != previous;
+      previous = ends;
+    }
+  }
+  return pieces;
+}
+
+// The pieces of a pieced segment, with a pool entry for every (offset,
+// class, class) met for the first time, from that bond's coefficients.
+void ModelBuilder::fill_pieces(const PointClasses& pc, const Segment& s, PiecePool& pool) {
+  BondCoefficients& coef = m_->bonds.coef;
+  for (int o = 0; o < m_->bonds.stencil.size(); ++o) {
+    int i = 0;
+    while (i < s.length) {
+      const std::ptrdiff_t k = s.cell0 + i;
+      const std::uint64_t ends = end_classes(*m_, pc.bond_class, k, o);
+      int end = i + 1;
+      while (end < s.length && end_classes(*m_, pc.bond_class, s.cell0 + end, o) == ends) ++end;
+      std::uint32_t entry = 0;
+      if (ends != 0) {
+        const PoolKey key{o, pc.bond_class[k], pc.bond_class[k + m_->bonds.stencil.lin[o]]};
+        const auto [at, added] =
+            pool.entry.try_emplace(key, static_cast<std::uint32_t>(coef.pool.size() / kChannelCount));
+        if (added) {
+          const BondValues c = bond_coefs(k, o);
+          coef.pool.insert(coef.pool.end(), c.begin(), c.end());
+        }
+        entry = at->second;
+      }
+      coef.pieces.push_back({entry, static_cast<std::uint16_t>(end)});
+      i = end;
+    }
+  }
 }
 
 // Deep tables from a representative point of each class.
@@ -209,12 +341,14 @@ void ModelBuilder::fill_deep_tables(const std::vector<std::ptrdiff_t>& represent
   }
 }
 
-// The alive bit of every bond of every segment, and the channels of the
-// existing bonds of shallow segments.
-void ModelBuilder::fill_segment_bonds() {
+// The alive bit of every bond of every segment, the pieces of pieced
+// segments and the channels of the existing bonds of the other shallow ones.
+void ModelBuilder::fill_segment_bonds(const PointClasses& pc) {
   BondSystem& B = m_->bonds;
   const int n = B.stencil.size();
+  PiecePool pool;
   for (const auto& s : B.segments) {
+    if (s.pieced) fill_pieces(pc, s, pool);
     for (int o = 0; o < n; ++o) {
       for (int i = 0; i < s.length; ++i) {
         const std::ptrdiff_t k = s.cell0 + i;
@@ -223,7 +357,7 @@ void ModelBuilder::fill_segment_bonds() {
         if (B.has_bond_state && alive) {
           B.alive[s.bits + static_cast<std::size_t>(o) * s.words + i / 64] |= std::uint64_t{1} << (i % 64);
         }
-        if (s.deep || !exists) continue;
+        if (s.deep || s.pieced || !exists) continue;
         const BondValues c = bond_coefs(k, o);
         const std::size_t at = s.coef + static_cast<std::size_t>(o) * s.length + i;
         for (int q = 0; q < kChannelCount; ++q) {
@@ -261,8 +395,9 @@ void ModelBuilder::build_bonds() {
   fill_deep_tables(pc.representative);
   merge_short_deep_runs(pc.table_of);
   if (!B.use_neighbour_list) {
+    assign_bond_classes(pc);
     cut_segments(pc);
-    fill_segment_bonds();
+    fill_segment_bonds(pc);
   }
   count_families();
 }

@@ -18,7 +18,7 @@ std::size_t Fields::bytes() const {
 std::size_t BondCoefficients::bytes() const {
   std::size_t n = 0;
   for (int c = 0; c < kChannelCount; ++c) n += table[c].size() + shallow[c].size();
-  return sizeof(double) * n;
+  return sizeof(double) * (n + pool.size()) + sizeof(BondPiece) * pieces.size();
 }
 
 const char* channel_name(Channel c) {

@@ -60,6 +60,10 @@ void ModelBuilder::create_plugins() {
     microstructure_ = registry_.create<Microstructure>(PluginKind::Microstructure, micro.string("type"), {micro, ctx});
   }
   m_->bonds.use_neighbour_list = scene_.section("lattice").string("kernel") == "neighbour_list";
+  const std::string shallow = scene_.section("lattice").string("shallow_bonds");
+  m_->bonds.shallow_layout = shallow == "pieces"   ? ShallowLayout::Pieces
+                             : shallow == "arrays" ? ShallowLayout::Arrays
+                                                   : ShallowLayout::Auto;
 }
 
 void ModelBuilder::build_lattice() {

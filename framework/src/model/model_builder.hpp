@@ -22,8 +22,11 @@ class ModelBuilder {
   // The classes of the points for the stencil kernels (bond_builder.cpp).
   struct PointClasses {
     std::vector<unsigned char> bulk;             // per cell: the whole family exists
+    std::vector<unsigned char> cut;              // per cell: a pre-crack cuts one of its bonds
     std::vector<int> table_of;                   // per cell: deep table, or -1 (shallow)
     std::vector<std::ptrdiff_t> representative;  // per deep table: one of its points
+    std::vector<int> bond_class;                 // per cell: bond class (bond_system.hpp), -1 off the body
+    int class_count = 0;
   };
 
   void create_plugins();
@@ -39,7 +42,11 @@ class ModelBuilder {
   void merge_short_deep_runs(std::vector<int>& table_of) const;
   void cut_segments(const PointClasses& pc);
   void fill_deep_tables(const std::vector<std::ptrdiff_t>& representative);
-  void fill_segment_bonds();
+  void assign_bond_classes(PointClasses& pc) const;
+  int count_pieces(const PointClasses& pc, const Segment& s) const;
+  void fill_segment_bonds(const PointClasses& pc);
+  struct PiecePool;  // pool entries by (offset, class, class), bond_builder.cpp
+  void fill_pieces(const PointClasses& pc, const Segment& s, PiecePool& pool);
   void count_families();
   void build_neighbour_list();
   void allocate_fields();

@@ -125,6 +125,12 @@ Schema build_scene_schema() {
       .one_of({"stencil", "neighbour_list"})
       .with_default(std::string("stencil"))
       .with_doc("bond loop: shared offset stencil (fast) or explicit neighbour lists");
+  lattice.string("shallow_bonds")
+      .one_of({"auto", "pieces", "arrays"})
+      .with_default(std::string("auto"))
+      .with_doc(
+          "stencil: coefficients of the bonds near surfaces and grain boundaries, from pieces of a "
+          "per-class table or per-bond arrays (auto: per run of points, the smaller)");
   root.table("lattice", std::move(lattice)).make_required().with_doc("discretisation");
 
   Schema body = shape_variants_schema(false);

@@ -65,7 +65,9 @@ inline std::uint64_t pack_bytes(const unsigned char* in) {
 using Unmasked = std::false_type;
 using Masked = std::true_type;
 
-template <bool Deep, bool Bits, class Body>
+// Reads: the channels the body reads (a bit per Channel); a pieced segment
+// expands only those.
+template <bool Deep, bool Bits, unsigned Reads, class Body>
 inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body&& body) {
   const Stencil& st = b.stencil;
   const int n = st.size();
@@ -73,8 +75,19 @@ inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
   alignas(64) unsigned char over[kMaxSegmentLength];
   const int last_count = s.length - 64 * (s.words - 1);
   const std::uint64_t last_full = last_count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << last_count) - 1;
+  alignas(64) ExpandedCoefs expanded;
+  const BondPiece* piece = !Deep && s.pieced ? b.coef.pieces.data() + s.coef : nullptr;
   for (int o = 0; o < n; ++o) {
-    const OffsetCoefs<Deep> c = offset_coefs<Deep>(b, s, o);
+    OffsetCoefs<Deep> c;
+    if constexpr (Deep) {
+      c = offset_coefs<Deep>(b, s, o);
+    } else {
+      // Without bond state the stiffness tells which bonds exist (bond_on).
+      if (piece)
+        piece = expand_pieces < Bits ? Reads : Reads | 1u > (b, piece, s.length, expanded, c);
+      else
+        c = offset_coefs<Deep>(b, s, o);
+    }
     if constexpr (!Bits) {
       body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr),
            static_cast<unsigned char*>(nullptr), 0, s.length);

@@ -17,6 +17,7 @@
 //   using Breaks = <damage test>;           a force term's damage test (void: none)
 //   void at_offset(const BondGeometry&);    per-offset constants (per bond on the list)
 //   static constexpr bool kEndWeights;      true when it reads bond.own()
+//   static constexpr unsigned kReads;       the channels it reads (channel_bit; default all)
 // with Bond a StencilBonds (the bonds of one offset of a segment) or a
 // ListBond, and i the bond's index in it: one interface, geometry g, end
 // points k(i) and j(i), eta = u_j - u_k as ex(i), ey(i), channels ch<C>(i)
@@ -118,6 +119,16 @@ inline constexpr bool kTermEndWeights = [] {
     return false;
 }();
 
+// The channels a term reads (static constexpr unsigned kReads, a bit per
+// Channel); all, where it does not say.
+template <class Term>
+inline constexpr unsigned kTermReads = [] {
+  if constexpr (requires { Term::kReads; })
+    return Term::kReads;
+  else
+    return kAllChannels;
+}();
+
 template <class Term, class Bond>
 concept HasState = requires(const Term& t, const Bond& b) {
   t.state(b, 0);
@@ -211,7 +222,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
     return false;
   };
-  segment_loop<Deep, Bits>(a.bonds, s, a.alive, offset_pass);
+  segment_loop<Deep, Bits, kTermReads<Term>>(a.bonds, s, a.alive, offset_pass);
   for (int i = 0; i < s.length; ++i) {
     std::array<double, N> sums;
     for (std::size_t q = 0; q < N; ++q) sums[q] = acc[q][i];

@@ -46,6 +46,53 @@ inline OffsetCoefs<Deep> offset_coefs(const BondSystem& b, const Segment& s, int
   return c;
 }
 
+// The coefficients of one offset of a pieced segment, expanded from its
+// pieces (starting at p) into `out`, one row per channel, for the channels
+// in Reads that the bond system holds; returns the next offset's first
+// piece.  The pool entry of a piece is read once, and the bond loop then
+// reads `out` with unit stride from L1, as it reads the per-bond arrays of
+// other shallow segments from memory.  Pieces are short (a grain spans a few
+// dozen points), so each is written in whole vectors from its start, two of
+// them without a test (a loop whose trip count changes from piece to piece
+// costs a mispredicted branch per piece): the values written past its end
+// are overwritten by the next piece, or lie in the padding.
+inline constexpr int kExpandWidth = 8;
+using ExpandedCoefs = double[kChannelCount][kMaxSegmentLength + 2 * kExpandWidth];
+inline constexpr unsigned kAllChannels = (1u << kChannelCount) - 1;
+
+template <unsigned Reads>
+inline const BondPiece* expand_pieces(const BondSystem& b, const BondPiece* p, int length, ExpandedCoefs& out,
+                                      OffsetCoefs<false>& c) {
+  bool held[kChannelCount];
+  for (int q = 0; q < kChannelCount; ++q) {
+    held[q] = ((Reads >> q) & 1u) && b.channels.has(static_cast<Channel>(q));
+    c.ch[q].p = held[q] ? out[q] : nullptr;
+  }
+  const double* pool = b.coef.pool.data();
+  const auto fill = [&](int q, double value, int i, int end) __attribute__((always_inline)) {
+    double* __restrict to = out[q] + i;
+    for (int t = 0; t < 2 * kExpandWidth; ++t) to[t] = value;
+    for (int x = 2 * kExpandWidth; x < end - i; x += kExpandWidth) {
+      for (int t = 0; t < kExpandWidth; ++t) to[x + t] = value;
+    }
+  };
+  for (int i = 0; i < length; ++p) {
+    const double* v = pool + static_cast<std::size_t>(p->entry) * kChannelCount;
+    const int end = p->end;
+    if constexpr (Reads & 1u) {
+      if (held[0]) fill(0, v[0], i, end);
+    }
+    if constexpr (Reads & 2u) {
+      if (held[1]) fill(1, v[1], i, end);
+    }
+    if constexpr (Reads & 4u) {
+      if (held[2]) fill(2, v[2], i, end);
+    }
+    i = end;
+  }
+  return p;
+}
+
 // Alive bits of offset o of a segment: one 64-bit word per 64 points.
 inline std::uint64_t* segment_bits(std::uint64_t* alive, const Segment& s, int o) {
   return alive + s.bits + static_cast<std::size_t>(o) * s.words;

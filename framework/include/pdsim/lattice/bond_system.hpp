@@ -6,9 +6,20 @@
 // A "deep" run holds points whose whole family is complete, of one grain and
 // uncut: all their bonds are regular, so a bond's coefficients depend on its
 // offset only and come from a per-(grain, no-fail) table.  Other runs are
-// "shallow": near surfaces, grain boundaries, cracks or no-fail edges; they
-// carry per-bond coefficient arrays laid out [offset][point of the run], so
-// the kernels read them with unit stride.
+// "shallow": near surfaces, grain boundaries, cracks or no-fail edges.
+//
+// A shallow bond's coefficients are a function of its offset and of the
+// bond classes of its two ends (a class: grain, no-fail flag and correction
+// factors, bitwise; a missing or hidden neighbour is the void class).  Inside
+// a polycrystal's grains, away from free surfaces, the classes change only
+// at grain boundaries, so along a run a bond's coefficients change rarely.
+// Such a run is "pieced": per offset it lists pieces, stretches of points
+// whose bonds share one entry of a pool of coefficients, one table over the
+// (offset, class, class) triples that occur.  The kernels expand the pieces
+// of an offset into a small buffer and read it with unit stride.  Runs whose
+// classes change at nearly every point (within a horizon of a free surface,
+// or with per-point correction weights) carry per-bond coefficient arrays
+// instead, laid out [offset][point of the run].
 //
 // Coefficients of a bond (k, j) live in named channels (theory.md §3, §5,
 // §6), premultiplied by 1/|xi| so that the kernels multiply them by the
@@ -35,8 +46,9 @@ struct Segment {
   int length = 0;
   std::ptrdiff_t cell0 = 0;  // grid index of the first point
   bool deep = false;
+  bool pieced = false;   // shallow with pieces (else per-bond arrays)
   int table = -1;        // deep: coefficient table
-  std::size_t coef = 0;  // shallow: first entry in the per-bond arrays
+  std::size_t coef = 0;  // shallow: first entry in the per-bond arrays, or the first piece
   std::size_t bits = 0;  // first word of the alive bits (layout [offset][word])
   int words = 0;         // ceil(length / 64)
 };
@@ -70,6 +82,9 @@ struct PointWeights {
 
 enum class Channel : int { Stiffness = 0, Dilatation = 1, CriticalExtension = 2 };
 inline constexpr int kChannelCount = 3;
+inline constexpr unsigned channel_bit(Channel c) {
+  return 1u << static_cast<int>(c);
+}
 // The channel's name in messages and docs ("stiffness", ...).
 const char* channel_name(Channel c);
 
@@ -84,11 +99,25 @@ struct ChannelSet {
   bool has(Channel c) const { return (bits >> static_cast<int>(c)) & 1u; }
 };
 
+// Points [previous end, end) of a pieced segment share the pool entry
+// `entry` at the current offset; an offset's last piece ends at the
+// segment's length, and the next offset's pieces follow.
+struct BondPiece {
+  std::uint32_t entry = 0;
+  std::uint16_t end = 0;
+};
+static_assert(kMaxSegmentLength <= 65535, "a piece end is 16 bits");
+
 struct BondCoefficients {
   // Deep tables, [table * stencil size + offset], per channel.
   std::vector<double> table[kChannelCount];
-  // Shallow runs, [segment.coef + offset * segment.length + i], per channel.
+  // Shallow runs with per-bond arrays, [segment.coef + offset * segment.length + i], per channel.
   std::vector<double> shallow[kChannelCount];
+  // Pieced runs: the pieces of every segment, and the pool of coefficients
+  // they name, [entry * kChannelCount + channel]; entry 0 is the void bond
+  // (every channel 0).
+  std::vector<BondPiece> pieces;
+  std::vector<double> pool;
   std::size_t bytes() const;
 };
 
@@ -106,8 +135,14 @@ struct NeighbourList {
   std::size_t bytes() const;
 };
 
+// How shallow segments hold their coefficients (lattice.shallow_bonds):
+// pieces where they are on average at least a few points long, else arrays
+// (Auto), or all one way (to measure, and to test that both agree).
+enum class ShallowLayout { Auto, Pieces, Arrays };
+
 struct BondSystem {
   Stencil stencil;
+  ShallowLayout shallow_layout = ShallowLayout::Auto;
   std::vector<Segment> segments;
   ChannelSet channels;  // the channels held (coef and list)
   BondCoefficients coef;

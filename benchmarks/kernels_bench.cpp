@@ -75,6 +75,11 @@ void report(benchmark::State& state, const Model& m) {
   state.counters["bond_visits_per_s"] =
       benchmark::Counter(static_cast<double>(m.bonds.bond_count) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["bonds"] = static_cast<double>(m.bonds.bond_count);
+  // The fields are meant to break no bond (a broken bond makes its offset
+  // take the masked loop): the count shows when they do.
+  std::size_t broken = 0, intergranular = 0;
+  m.broken_bond_counts(broken, intergranular);
+  state.counters["broken"] = static_cast<double>(broken);
 }
 
 // args: model, points per side, horizon factor x 10, damage (0 none, 1 on,

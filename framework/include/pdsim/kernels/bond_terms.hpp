@@ -21,6 +21,7 @@ namespace pdsim::kernels {
 struct PmbForce {
   static constexpr int kSums = 2;
   using Breaks = ExtensionBeyondCritical;
+  static constexpr bool kFlagsBreaks = true;  // bond_traversal.hpp: the form GCC vectorises here
   FieldView f;
   template <class Bond>
   [[gnu::always_inline]] BondKinematics state(const Bond& b, int i) const {

@@ -18,12 +18,15 @@
 //   void at_offset(const BondGeometry&);    per-offset constants (per bond on the list)
 //   static constexpr bool kEndWeights;      true when it reads bond.own()
 //   static constexpr unsigned kReads;       the channels it reads (channel_bit; default all)
+//   static constexpr bool kFlagsBreaks;     the form of its damage loop (kTermFlagsBreaks)
 // with Bond a StencilBonds (the bonds of one offset of a segment) or a
 // ListBond, and i the bond's index in it: one interface, geometry g, end
 // points k(i) and j(i), eta = u_j - u_k as ex(i), ey(i), channels ch<C>(i)
 // and own(i, v).  State and sums pass by value.
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 
@@ -111,6 +114,21 @@ inline constexpr bool kTermBreaks = [] {
     return false;
 }();
 
+// How a force term's fused damage loop tells that a bond broke
+// (Term::kFlagsBreaks): true, a 0/1 byte per bond stored in the loop and
+// scanned after it; false (default), an any-broke reduction and a second
+// walk of the offset when it is set.  GCC vectorises the bond-based force
+// only in the first form (in the second it keeps a scalar loop, 3.5 times
+// slower), and the state-based force runs faster in the second (a byte per
+// bond makes it run 64 bonds per iteration and spill); docs/performance.md.
+template <class Term>
+inline constexpr bool kTermFlagsBreaks = [] {
+  if constexpr (requires { Term::kFlagsBreaks; })
+    return Term::kFlagsBreaks;
+  else
+    return false;
+}();
+
 template <class Term>
 inline constexpr bool kTermEndWeights = [] {
   if constexpr (requires { Term::kEndWeights; })
@@ -164,6 +182,19 @@ template <std::size_t N>
   accumulate_each(acc, i, live, r, std::make_index_sequence<N>{});
 }
 
+// Whether any of n flags (0 or 1 bytes) is set, eight at a time.
+inline bool any_set(const unsigned char* flags, int n) {
+  std::uint64_t any = 0;
+  int i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, flags + i, 8);
+    any |= word;
+  }
+  for (; i < n; ++i) any |= flags[i];
+  return any != 0;
+}
+
 // One stencil segment: per offset one unit-stride loop over the segment's
 // points, which the compiler vectorises.  A force term's damage test costs
 // one compare and an OR: breaking is rare, and only then a second loop finds
@@ -203,18 +234,31 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     if constexpr (kTermBreaks<Term>) {
       if (damage) {
         using Breaks = typename Term::Breaks;
-        long long any = 0;  // as wide as a double: an int would pair two vectors of doubles per iteration
+        if constexpr (kTermFlagsBreaks<Term>) {
+          // Each bond's break flag stored as the loop runs, then one scan.
+#pragma omp simd
+          for (int i = first; i < last; ++i) {
+            // The state is made twice and merged by the compiler: a named
+            // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
+            const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
+            over[i] = static_cast<unsigned char>(al & brk);
+            accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
+          }
+          return any_set(over + first, last - first);
+        } else {
+          // An any-broke flag, and the rare offsets where a bond broke
+          // walked again to record which.
+          long long any = 0;  // as wide as a double: an int would pair two vectors of doubles per iteration
 #pragma omp simd reduction(| : any)
-        for (int i = first; i < last; ++i) {
-          // The state is made twice and merged by the compiler: a named
-          // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
-          const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
-          any |= static_cast<long long>(al & brk);
-          accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
+          for (int i = first; i < last; ++i) {
+            const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
+            any |= static_cast<long long>(al & brk);
+            accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
+          }
+          if (!any) return false;
+          for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
+          return true;
         }
-        if (!any) return false;
-        for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
-        return true;
       }
     }
     (void)over;

@@ -65,50 +65,63 @@ inline std::uint64_t pack_bytes(const unsigned char* in) {
 using Unmasked = std::false_type;
 using Masked = std::true_type;
 
-// Reads: the channels the body reads (a bit per Channel); a pieced segment
-// expands only those.
-template <bool Deep, bool Bits, unsigned Reads, class Body>
-inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body&& body) {
-  const Stencil& st = b.stencil;
-  const int n = st.size();
+// One offset of a segment: the body over the whole segment, unmasked when
+// every bond of this offset is alive (the common case), else with the
+// unpacked flags; then the bonds it reports broken cleared in the bits.
+template <bool Deep, bool Bits, class Body>
+[[gnu::always_inline]] inline void offset_step(const BondSystem& b, const Segment& s, std::uint64_t* alive, int o,
+                                               const OffsetCoefs<Deep>& c, Body& body, unsigned char* unpacked,
+                                               unsigned char* over) {
+  const std::ptrdiff_t lin = b.stencil.lin[o];
+  if constexpr (!Bits) {
+    body(o, lin, c, Unmasked{}, static_cast<const unsigned char*>(nullptr), static_cast<unsigned char*>(nullptr), 0,
+         s.length);
+  } else {
+    const int last_count = s.length - 64 * (s.words - 1);
+    const std::uint64_t last_full = last_count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << last_count) - 1;
+    std::uint64_t* bits = segment_bits(alive, s, o);
+    bool all = true;
+    for (int w = 0; w < s.words; ++w) all = all && bits[w] == (w + 1 == s.words ? last_full : ~std::uint64_t{0});
+    bool broke;
+    if (all) {
+      broke = body(o, lin, c, Unmasked{}, static_cast<const unsigned char*>(nullptr), over, 0, s.length);
+    } else {
+      for (int w = 0; w < s.words; ++w) unpack_bits(bits[w], unpacked + 64 * w);
+      broke = body(o, lin, c, Masked{}, static_cast<const unsigned char*>(unpacked), over, 0, s.length);
+    }
+    if (broke) {  // the body wrote a 0/1 flag per bond into over[0, length)
+      std::memset(over + s.length, 0, static_cast<std::size_t>(64 * s.words - s.length));
+      for (int w = 0; w < s.words; ++w) bits[w] &= ~pack_bytes(over + 64 * w);
+    }
+  }
+}
+
+// The offsets of a pieced segment, each expanded from its pieces first;
+// Reads: the channels the body reads (a bit per Channel), the ones expanded.
+template <bool Bits, unsigned Reads, class Body>
+void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body& body) {
   alignas(64) unsigned char unpacked[kMaxSegmentLength];
   alignas(64) unsigned char over[kMaxSegmentLength];
-  const int last_count = s.length - 64 * (s.words - 1);
-  const std::uint64_t last_full = last_count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << last_count) - 1;
   alignas(64) ExpandedCoefs expanded;
-  const BondPiece* piece = !Deep && s.pieced ? b.coef.pieces.data() + s.coef : nullptr;
-  for (int o = 0; o < n; ++o) {
-    OffsetCoefs<Deep> c;
-    if constexpr (Deep) {
-      c = offset_coefs<Deep>(b, s, o);
-    } else {
-      // Without bond state the stiffness tells which bonds exist (bond_on).
-      if (piece)
-        piece = expand_pieces < Bits ? Reads : Reads | 1u > (b, piece, s.length, expanded, c);
-      else
-        c = offset_coefs<Deep>(b, s, o);
-    }
-    if constexpr (!Bits) {
-      body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr),
-           static_cast<unsigned char*>(nullptr), 0, s.length);
-    } else {
-      // One call over the whole segment; unmasked when every bond of this
-      // offset is alive (the common case), else with the unpacked flags.
-      std::uint64_t* bits = segment_bits(alive, s, o);
-      bool all = true;
-      for (int w = 0; w < s.words; ++w) all = all && bits[w] == (w + 1 == s.words ? last_full : ~std::uint64_t{0});
-      bool broke;
-      if (all) {
-        broke = body(o, st.lin[o], c, Unmasked{}, static_cast<const unsigned char*>(nullptr), over, 0, s.length);
-      } else {
-        for (int w = 0; w < s.words; ++w) unpack_bits(bits[w], unpacked + 64 * w);
-        broke = body(o, st.lin[o], c, Masked{}, static_cast<const unsigned char*>(unpacked), over, 0, s.length);
-      }
-      if (broke) {  // the body wrote a 0/1 flag per bond into over[0, length)
-        std::memset(over + s.length, 0, static_cast<std::size_t>(64 * s.words - s.length));
-        for (int w = 0; w < s.words; ++w) bits[w] &= ~pack_bytes(over + 64 * w);
-      }
-    }
+  const BondPiece* piece = b.coef.pieces.data() + s.coef;
+  for (int o = 0; o < b.stencil.size(); ++o) {
+    OffsetCoefs<false> c;
+    // Without bond state the stiffness tells which bonds exist (bond_on).
+    piece = expand_pieces < Bits ? Reads : Reads | 1u > (b, piece, s.length, expanded, c);
+    offset_step<false, Bits>(b, s, alive, o, c, body, unpacked, over);
+  }
+}
+
+template <bool Deep, bool Bits, unsigned Reads, class Body>
+inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body&& body) {
+  if constexpr (!Deep) {
+    if (s.pieced) return pieced_segment_loop<Bits, Reads>(b, s, alive, body);
+  }
+  alignas(64) unsigned char unpacked[kMaxSegmentLength];
+  alignas(64) unsigned char over[kMaxSegmentLength];
+  for (int o = 0; o < b.stencil.size(); ++o) {
+    const OffsetCoefs<Deep> c = offset_coefs<Deep>(b, s, o);
+    offset_step<Deep, Bits>(b, s, alive, o, c, body, unpacked, over);
   }
 }
 

@@ -20,20 +20,11 @@ namespace {
 // its table saves.
 constexpr int kMinDeepRun = 48;
 // A shallow segment is pieced (lattice.shallow_bonds = "auto") when its
-// pieces are on average at least kMinMeanPiece points long, or when it has
-// at most kMaxPiecesPerOffset pieces per offset (the few points between two
-// deep runs by a grain boundary).  Else many short pieces cost more to
-// expand than per-bond arrays cost to read: the s43 benchmark (250 x 250
-// points, m = 6) has pieces 8 points long and is 10 % slower with them,
-// while a polycrystal of 10^7 points and 1,000 grains at m = 3 runs faster
-// with them and in half the memory (docs/performance.md).
+// pieces are on average at least this long: shorter pieces cost more to
+// expand than per-bond arrays cost to read (the s43 benchmark, 250 x 250
+// points and m = 6, has pieces 8 points long and is 10 % slower with them;
+// docs/performance.md).
 constexpr int kMinMeanPiece = 16;
-constexpr std::size_t kMaxPiecesPerOffset = 4;
-
-bool takes_pieces(ShallowLayout layout, std::size_t pieces, std::size_t offsets, std::size_t length) {
-  if (layout != ShallowLayout::Auto) return layout == ShallowLayout::Pieces;
-  return pieces <= kMaxPiecesPerOffset * offsets || kMinMeanPiece * pieces <= offsets * length;
-}
 
 struct ClassKeyHash {
   std::size_t operator()(const std::vector<std::uint64_t>& key) const {
@@ -228,7 +219,9 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
   for (auto& s : B.segments) {
     if (!s.deep) {
       const int count = count_pieces(pc, s);
-      s.pieced = takes_pieces(B.shallow_layout, count, n, s.length);
+      s.pieced =
+          B.shallow_layout == ShallowLayout::Pieces ||
+          (B.shallow_layout == ShallowLayout::Auto && static_cast<std::size_t>(kMinMeanPiece) * count <= n * s.length);
       s.coef = s.pieced ? pieces : coef_size;
       (s.pieced ? pieces : coef_size) += s.pieced ? count : n * s.length;
     }

@@ -148,9 +148,7 @@ void Model::energy_density(std::vector<double>& W) {
 double Model::strain_energy() {
   std::vector<double> W;
   energy_density(W);
-  double e = 0.0;
-  for (auto c : points) e += W[c];
-  return e * cell_volume();
+  return sums.sum(grid, points, [&](std::ptrdiff_t c) { return W[c]; }) * cell_volume();
 }
 
 void Model::stiffness_rows(std::vector<double>& bound, std::vector<double>& diag_x, std::vector<double>& diag_y) {

@@ -124,6 +124,7 @@ void ModelBuilder::build_lattice() {
     }
   }
   m_->points = g.points();
+  m_->sums = GlobalSum(0, 0, g.ny());
 }
 
 void ModelBuilder::assign_grains() {

@@ -98,20 +98,21 @@ double BoundaryConditions::power(const BoundaryGroup& b, double t) const {
   const Model& m = model_;
   const Fields& f = m.fields;
   const double V = m.cell_volume();
-  double p = 0.0;
   if (b.type == BoundaryType::Traction) {
     const double s = b.ramp_scale(t) / m.grid.dx();
-    for (auto c : b.cells) p += V * s * (b.traction.x * f.vx[c] + b.traction.y * f.vy[c]);
-  } else if (b.type == BoundaryType::Velocity) {
+    return m.sums.sum(m.grid, b.cells,
+                      [&](std::ptrdiff_t c) { return V * s * (b.traction.x * f.vx[c] + b.traction.y * f.vy[c]); });
+  }
+  if (b.type == BoundaryType::Velocity) {
     // The driven layers do work through their reaction forces: the agent
     // holding them applies -f V.
     const double s = b.ramp_scale(t);
-    for (auto c : b.cells) {
-      if (b.constrain_x) p -= V * f.fx[c] * b.velocity.x * s;
-      if (b.constrain_y) p -= V * f.fy[c] * b.velocity.y * s;
-    }
+    return -m.sums.sum(m.grid, b.cells, [&](std::ptrdiff_t c) {
+      return (b.constrain_x ? V * f.fx[c] * b.velocity.x * s : 0.0) +
+             (b.constrain_y ? V * f.fy[c] * b.velocity.y * s : 0.0);
+    });
   }
-  return p;
+  return 0.0;
 }
 
 void BoundaryConditions::accumulate_work(double t) {

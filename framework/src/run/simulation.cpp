@@ -235,7 +235,7 @@ void Simulation::finish_summary() {
     for (auto c : m.points) {
       if (m.grid.kind(c) == PointKind::Material) mx = std::max(mx, phi[c]);
     }
-    summary_.max_damage = mx;
+    summary_.max_damage = m.sums.max(mx);
   }
   if (crack_) crack_->fill(summary_.crack, m);
   summary_.point_field_bytes = m.point_bytes();
@@ -364,12 +364,10 @@ void Simulation::record_energy(double t) {
   Model& m = *model_;
   const Fields& f = m.fields;
   const double V = m.cell_volume();
-  double kinetic = 0.0;
-  for (auto c : m.points) {
+  double kinetic = m.sums.sum(m.grid, m.points, [&](std::ptrdiff_t c) {
     const unsigned char fixed = m.constrained[c];
-    if (!(fixed & kConstrainX)) kinetic += f.vx[c] * f.vx[c];
-    if (!(fixed & kConstrainY)) kinetic += f.vy[c] * f.vy[c];
-  }
+    return (fixed & kConstrainX ? 0.0 : f.vx[c] * f.vx[c]) + (fixed & kConstrainY ? 0.0 : f.vy[c] * f.vy[c]);
+  });
   kinetic *= 0.5 * m.density * V;
   EnergyRow row{t, kinetic, m.strain_energy(), 0.0, {}};
   for (const auto& b : m.boundaries) {

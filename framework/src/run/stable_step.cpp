@@ -6,11 +6,29 @@
 #include "pdsim/run/stable_step.hpp"
 
 #include <cmath>
-#include <random>
+#include <cstdint>
 
 #include "pdsim/util/eigen.hpp"
 
 namespace pdsim {
+
+namespace {
+
+// The start vector's component at a lattice point: a hash of the point's
+// global row and column (splitmix64), uniform in [-1, 1).  A function of
+// the point alone, so that the subdomains of several ranks draw the
+// vector of one process without a shared random stream.
+double start_component(const Grid& g, std::ptrdiff_t c, int component) {
+  std::uint64_t z = 20261213u + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(g.j_of(c)) * 2654435761ull * 4 +
+                                                         static_cast<std::uint64_t>(g.i_of(c)) * 4 +
+                                                         static_cast<std::uint64_t>(component) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-52 - 1.0;
+}
+
+}  // namespace
 
 StableStep estimate_stable_step(Model& m) {
   const double rho = m.density;
@@ -22,21 +40,20 @@ StableStep estimate_stable_step(Model& m) {
   for (auto c : m.points) {
     if (m.constrained[c] != (kConstrainX | kConstrainY)) gmax = std::max(gmax, bound[c]);
   }
+  gmax = m.sums.max(gmax);
   out.gershgorin = gmax > 0 ? 2.0 / std::sqrt(gmax / rho) : 0.0;
 
   // Lanczos over the free components.
   const std::size_t cells = m.grid.cells();
   std::vector<double> qx(cells, 0.0), qy(cells, 0.0), px(cells, 0.0), py(cells, 0.0);
   std::vector<double> wx(cells), wy(cells), fx(cells), fy(cells);
-  std::mt19937_64 rng(20261213);
-  std::uniform_real_distribution<double> uni(-1.0, 1.0);
   auto free_x = [&](std::ptrdiff_t c) { return !(m.constrained[c] & kConstrainX); };
   auto free_y = [&](std::ptrdiff_t c) { return !(m.constrained[c] & kConstrainY); };
-  double norm2 = 0.0;
   for (auto c : m.points) {
-    if (free_x(c)) norm2 += (qx[c] = uni(rng)) * qx[c];
-    if (free_y(c)) norm2 += (qy[c] = uni(rng)) * qy[c];
+    if (free_x(c)) qx[c] = start_component(m.grid, c, 0);
+    if (free_y(c)) qy[c] = start_component(m.grid, c, 1);
   }
+  const double norm2 = m.sums.sum(m.grid, m.points, [&](std::ptrdiff_t c) { return qx[c] * qx[c] + qy[c] * qy[c]; });
   if (norm2 == 0.0) return out;
   const double inv = 1.0 / std::sqrt(norm2);
   for (auto c : m.points) {
@@ -48,18 +65,16 @@ StableStep estimate_stable_step(Model& m) {
   double b_prev = 0.0;
   for (int k = 0; k < kSteps; ++k) {
     m.linear_force(qx.data(), qy.data(), fx.data(), fy.data());
-    double a = 0.0;
-    for (auto c : m.points) {
+    const double a = m.sums.sum(m.grid, m.points, [&](std::ptrdiff_t c) {
       wx[c] = free_x(c) ? -fx[c] / rho : 0.0;
       wy[c] = free_y(c) ? -fy[c] / rho : 0.0;
-      a += wx[c] * qx[c] + wy[c] * qy[c];
-    }
-    double b2 = 0.0;
-    for (auto c : m.points) {
+      return wx[c] * qx[c] + wy[c] * qy[c];
+    });
+    const double b2 = m.sums.sum(m.grid, m.points, [&](std::ptrdiff_t c) {
       wx[c] -= a * qx[c] + b_prev * px[c];
       wy[c] -= a * qy[c] + b_prev * py[c];
-      b2 += wx[c] * wx[c] + wy[c] * wy[c];
-    }
+      return wx[c] * wx[c] + wy[c] * wy[c];
+    });
     alpha.push_back(a);
     const double b = std::sqrt(b2);
     if (b <= 1e-12 * std::abs(a)) break;

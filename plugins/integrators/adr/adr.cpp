@@ -7,6 +7,7 @@
 // Converged when |F| over the free components, relative to the applied load
 // |b|, falls below the tolerance (paper: 1e-8).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -40,22 +41,20 @@ class Adr final : public Integrator {
 
     host.apply_boundary_conditions(0.0);
     const bool body = !f.bx.empty();
-    double load2 = 0.0;
-    for (auto c : m.points) {
-      if (body && !(m.constrained[c] & kConstrainX)) load2 += f.bx[c] * f.bx[c];
-      if (body && !(m.constrained[c] & kConstrainY)) load2 += f.by[c] * f.by[c];
-    }
+    // Sums in the global block order (global_sum.hpp): the same on any rank count.
+    const double load2 = !body ? 0.0 : m.sums.sum(m.grid, m.points, [&](std::ptrdiff_t c) {
+      return (m.constrained[c] & kConstrainX ? 0.0 : f.bx[c] * f.bx[c]) +
+             (m.constrained[c] & kConstrainY ? 0.0 : f.by[c] * f.by[c]);
+    });
     std::vector<double> vx(cells, 0.0), vy(cells, 0.0), Fx(cells, 0.0), Fy(cells, 0.0), Gx(cells), Gy(cells);
     auto residual_forces = [&](std::vector<double>& rx, std::vector<double>& ry) {
       m.internal_force(false);
-      double r2 = 0.0;
-      for (auto c : m.points) {
+      return m.sums.sum(m.grid, m.points, [&](std::ptrdiff_t c) {
         const unsigned char fixed = m.constrained[c];
         rx[c] = (fixed & kConstrainX) ? 0.0 : f.fx[c] + (body ? f.bx[c] : 0.0);
         ry[c] = (fixed & kConstrainY) ? 0.0 : f.fy[c] + (body ? f.by[c] : 0.0);
-        r2 += rx[c] * rx[c] + ry[c] * ry[c];
-      }
-      return r2;
+        return rx[c] * rx[c] + ry[c] * ry[c];
+      });
     };
     // Without an applied load the residual is measured against the
     // reactions of the first evaluation (prescribed displacements).
@@ -79,15 +78,15 @@ class Adr final : public Integrator {
       // Damping from the local stiffness along the last step.
       double c = 0.0;
       if (it > 0) {
-        double num = 0.0, den = 0.0;
-        for (auto p : m.points) {
+        const auto nd = m.sums.over<2>(m.grid, m.points, [&](std::ptrdiff_t p, std::array<double, 2>& t) {
           const auto upd = [&](double u, double F, double G, double v, double lam) {
-            if (v != 0.0) num += u * u * (-(F - G) / (lam * v));
-            den += u * u;
+            if (v != 0.0) t[0] += u * u * (-(F - G) / (lam * v));
+            t[1] += u * u;
           };
           upd(f.ux[p], Fx[p], Gx[p], vx[p], lambda[p]);
           upd(f.uy[p], Fy[p], Gy[p], vy[p], lambda[p]);
-        }
+        });
+        const double num = nd[0], den = nd[1];
         c = (den > 0.0 && num > 0.0) ? std::min(2.0 * std::sqrt(num / den), 1.999) : 0.0;
       }
       for (auto p : m.points) {

@@ -2,174 +2,156 @@
 // gradients (theory.md §7).  The linearised PD operator K = -df/du (theory.md §3 with
 // s = n.eta/|xi|, e = n, Lambda = 1) is symmetric positive definite, so
 //   K_ff u_f = b_f + f_lin(u_p)|_f
-// is solved with Eigen's ConjugateGradient on a matrix-free operator that
-// applies the bond kernels, with a Jacobi preconditioner from the exact
-// stiffness diagonal.  Each iteration costs one linear force evaluation;
+// is solved by conjugate gradients (the algorithm of Eigen's
+// ConjugateGradient) on a matrix-free operator that applies the bond
+// kernels, with a Jacobi preconditioner from the exact stiffness diagonal.
+// The vectors live on the lattice's cells, zero on the prescribed
+// components, and every dot product is a global sum in the fixed block
+// order (pdsim/model/global_sum.hpp): the iterates are the same bits on any
+// thread or rank count.  Each iteration costs one linear force evaluation;
 // the paper's ADR needs thousands.  Elastic scenes without damage only.
+#include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
+#include <vector>
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/interfaces/integrator.hpp"
 #include "pdsim/interfaces/static_solver_keys.hpp"
 #include "pdsim/model/model.hpp"
-#include "pdsim/util/eigen.hpp"
 
 namespace pdsim {
 namespace {
 
-class CgOperator;
-
-}  // namespace
-}  // namespace pdsim
-
-namespace Eigen::internal {
-template <>
-struct traits<pdsim::CgOperator> : public traits<Eigen::SparseMatrix<double>> {};
-}  // namespace Eigen::internal
-
-namespace pdsim {
-namespace {
-
-struct Interrupted : std::runtime_error {
-  Interrupted() : std::runtime_error("interrupted") {}
+// A displacement-like vector over the cells: x and y components.
+struct CellVector {
+  std::vector<double> x, y;
+  explicit CellVector(std::size_t cells) : x(cells, 0.0), y(cells, 0.0) {}
 };
 
-// The free components of the existing points, in point order.
-struct DofMap {
-  std::vector<std::ptrdiff_t> cell;
-  std::vector<int> component;  // 0: x, 1: y
-  explicit DofMap(const Model& m) {
-    for (auto c : m.points) {
-      if (!(m.constrained[c] & kConstrainX)) {
-        cell.push_back(c);
-        component.push_back(0);
-      }
-      if (!(m.constrained[c] & kConstrainY)) {
-        cell.push_back(c);
-        component.push_back(1);
-      }
-    }
-  }
-  Eigen::Index size() const { return static_cast<Eigen::Index>(cell.size()); }
-};
-
-// y = K x through the PD kernels: scatter x into the displacement arrays,
-// evaluate the linear force, gather -f.
-class CgOperator : public Eigen::EigenBase<CgOperator> {
+// The free components of the model's points, and the global dot products
+// over them (the prescribed components of every vector stay zero).
+class FreeDofs {
  public:
-  using Scalar = double;
-  using RealScalar = double;
-  using StorageIndex = int;
-  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic, IsRowMajor = false };
-
-  CgOperator(Model& m, const DofMap& dofs, IntegratorHost& host, long max_iterations)
-      : m_(m),
-        dofs_(dofs),
-        host_(host),
-        max_(max_iterations),
-        ux_(m.grid.cells(), 0.0),
-        uy_(m.grid.cells(), 0.0),
-        fx_(m.grid.cells(), 0.0),
-        fy_(m.grid.cells(), 0.0) {}
-
-  Eigen::Index rows() const { return dofs_.size(); }
-  Eigen::Index cols() const { return dofs_.size(); }
-
-  template <typename Rhs>
-  Eigen::Product<CgOperator, Rhs, Eigen::AliasFreeProduct> operator*(const Eigen::MatrixBase<Rhs>& x) const {
-    return Eigen::Product<CgOperator, Rhs, Eigen::AliasFreeProduct>(*this, x.derived());
+  explicit FreeDofs(const Model& m) : m_(m) {}
+  bool free_x(std::ptrdiff_t c) const { return !(m_.constrained[c] & kConstrainX); }
+  bool free_y(std::ptrdiff_t c) const { return !(m_.constrained[c] & kConstrainY); }
+  double dot(const CellVector& a, const CellVector& b) const {
+    return m_.sums.sum(m_.grid, m_.points, [&](std::ptrdiff_t c) { return a.x[c] * b.x[c] + a.y[c] * b.y[c]; });
+  }
+  // fn(c, x free, y free) for every point, in point order.
+  template <class Fn>
+  void each(Fn&& fn) const {
+    for (auto c : m_.points) fn(c, free_x(c), free_y(c));
   }
 
-  template <typename Dest, typename Src>
-  void apply_add(Dest& dst, const Src& x, double alpha) const {
+ private:
+  const Model& m_;
+};
+
+struct Interrupted {};
+
+// q = K p through the PD kernels: q = -f_lin(p) on the free components.  One
+// application per iteration: progress and interruption hook here.
+class CgOperator {
+ public:
+  CgOperator(Model& m, const FreeDofs& dofs, IntegratorHost& host)
+      : m_(m), dofs_(dofs), host_(host), fx_(m.grid.cells(), 0.0), fy_(m.grid.cells(), 0.0) {}
+
+  void apply(const CellVector& p, CellVector& q, double residual, double tolerance) {
     // A non-finite search direction never recovers (CG would run on to
     // max_iterations): stop with the point and field (check_finite).
-    if (!x.allFinite()) {
+    bool finite = true;
+    dofs_.each(
+        [&](std::ptrdiff_t c, bool, bool) { finite = finite && std::isfinite(p.x[c]) && std::isfinite(p.y[c]); });
+    if (!finite) {
       Fields& f = m_.fields;
-      for (Eigen::Index i = 0; i < dofs_.size(); ++i) (dofs_.component[i] ? f.uy : f.ux)[dofs_.cell[i]] = x(i);
+      dofs_.each([&](std::ptrdiff_t c, bool fx, bool fy) {
+        if (fx) f.ux[c] = p.x[c];
+        if (fy) f.uy[c] = p.y[c];
+      });
       host_.check_finite(applications_, 0.0);
     }
-    for (Eigen::Index i = 0; i < dofs_.size(); ++i) (dofs_.component[i] ? uy_ : ux_)[dofs_.cell[i]] = x(i);
-    m_.linear_force(ux_.data(), uy_.data(), fx_.data(), fy_.data());
-    for (Eigen::Index i = 0; i < dofs_.size(); ++i) {
-      dst(i) -= alpha * (dofs_.component[i] ? fy_ : fx_)[dofs_.cell[i]];
-    }
-    // One application per iteration: progress and interruption hook here.
+    m_.linear_force(p.x.data(), p.y.data(), fx_.data(), fy_.data());
+    dofs_.each([&](std::ptrdiff_t c, bool fx, bool fy) {
+      q.x[c] = fx ? -fx_[c] : 0.0;
+      q.y[c] = fy ? -fy_[c] : 0.0;
+    });
     ++applications_;
-    if (!host_.iteration(applications_, residual_ ? *residual_ : std::nan(""), tolerance_)) throw Interrupted();
-  }
-  long applications() const { return applications_; }
-  // The relative residual the preconditioner last saw, for the progress line.
-  void report_residual(const double* residual, double tolerance) {
-    residual_ = residual;
-    tolerance_ = tolerance;
+    if (!host_.iteration(applications_, residual, tolerance)) throw Interrupted();
   }
 
  private:
   Model& m_;
-  const DofMap& dofs_;
+  const FreeDofs& dofs_;
   IntegratorHost& host_;
-  long max_;
-  mutable std::vector<double> ux_, uy_, fx_, fy_;
-  mutable long applications_ = 0;
-  const double* residual_ = nullptr;
-  double tolerance_ = 0.0;
+  std::vector<double> fx_, fy_;
+  long applications_ = 0;
 };
 
-// Jacobi preconditioner with the diagonal computed by the material kernels.
-class JacobiPreconditioner {
- public:
-  using StorageIndex = int;
-  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
-  JacobiPreconditioner() = default;
-  void set_diagonal(Eigen::VectorXd inv) { inv_ = std::move(inv); }
-  // Eigen's CG preconditions every new residual: its norm over |b| is the
-  // relative residual it tests against the tolerance.
-  void watch_residual(double rhs_norm) { rhs_norm_ = rhs_norm; }
-  const double* residual() const { return &residual_; }
-  template <typename MatType>
-  JacobiPreconditioner& analyzePattern(const MatType&) {
-    return *this;
-  }
-  template <typename MatType>
-  JacobiPreconditioner& factorize(const MatType&) {
-    return *this;
-  }
-  template <typename MatType>
-  JacobiPreconditioner& compute(const MatType&) {
-    return *this;
-  }
-  template <typename Rhs>
-  Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const {
-    if (rhs_norm_ > 0) residual_ = b.derived().norm() / rhs_norm_;
-    return inv_.cwiseProduct(b.derived());
-  }
-  Eigen::ComputationInfo info() const { return Eigen::Success; }
-
- private:
-  Eigen::VectorXd inv_;
-  double rhs_norm_ = 0.0;
-  mutable double residual_ = std::nan("");
+struct CgResult {
+  long iterations = 0;
+  double error = 0.0;  // |K u - b| / |b|
+  bool converged = false;
+  bool interrupted = false;
 };
 
-}  // namespace
-}  // namespace pdsim
-
-namespace Eigen::internal {
-template <typename Rhs>
-struct generic_product_impl<pdsim::CgOperator, Rhs, SparseShape, DenseShape, GemvProduct>
-    : generic_product_impl_base<pdsim::CgOperator, Rhs, generic_product_impl<pdsim::CgOperator, Rhs>> {
-  using Scalar = typename Product<pdsim::CgOperator, Rhs>::Scalar;
-  template <typename Dest>
-  static void scaleAndAddTo(Dest& dst, const pdsim::CgOperator& lhs, const Rhs& rhs, const Scalar& alpha) {
-    lhs.apply_add(dst, rhs, alpha);
+// Preconditioned CG from u = 0, as Eigen's conjugate_gradient: stops when
+// |r|^2 < tol^2 |b|^2 or after max_iterations.
+CgResult solve_cg(CgOperator& K, const FreeDofs& dofs, const CellVector& b, const CellVector& inv, double tol,
+                  long max_it, CellVector& u) {
+  CgResult out;
+  const double rhs2 = dofs.dot(b, b);
+  if (rhs2 == 0.0) {
+    out.converged = true;
+    return out;
   }
-};
-}  // namespace Eigen::internal
-
-namespace pdsim {
-namespace {
+  const double threshold = std::max(tol * tol * rhs2, std::numeric_limits<double>::min());
+  const std::size_t cells = b.x.size();
+  CellVector r = b, z(cells), p(cells), q(cells);
+  double r2 = dofs.dot(r, r);
+  auto precondition = [&] {
+    dofs.each([&](std::ptrdiff_t c, bool, bool) {
+      z.x[c] = inv.x[c] * r.x[c];
+      z.y[c] = inv.y[c] * r.y[c];
+    });
+  };
+  long i = 0;
+  if (r2 >= threshold) {
+    precondition();
+    p = z;
+    double rz = dofs.dot(r, z);
+    try {
+      while (i < max_it) {
+        K.apply(p, q, std::sqrt(r2 / rhs2), tol);
+        const double alpha = rz / dofs.dot(p, q);
+        dofs.each([&](std::ptrdiff_t c, bool, bool) {
+          u.x[c] += alpha * p.x[c];
+          u.y[c] += alpha * p.y[c];
+          r.x[c] -= alpha * q.x[c];
+          r.y[c] -= alpha * q.y[c];
+        });
+        r2 = dofs.dot(r, r);
+        if (r2 < threshold) break;
+        precondition();
+        const double rz_old = rz;
+        rz = dofs.dot(r, z);
+        const double beta = rz / rz_old;
+        dofs.each([&](std::ptrdiff_t c, bool, bool) {
+          p.x[c] = z.x[c] + beta * p.x[c];
+          p.y[c] = z.y[c] + beta * p.y[c];
+        });
+        ++i;
+      }
+    } catch (const Interrupted&) {
+      out.interrupted = true;
+    }
+  }
+  out.iterations = i;
+  out.error = std::sqrt(r2 / rhs2);
+  out.converged = !out.interrupted && out.error <= tol;
+  return out;
+}
 
 class CgStatic final : public Integrator {
  public:
@@ -184,57 +166,47 @@ class CgStatic final : public Integrator {
     const double tol = params_.real("tolerance");
     const long max_it = params_.integer("max_iterations");
     host.apply_boundary_conditions(0.0);
-    const DofMap dofs(m);
+    const FreeDofs dofs(m);
+    const std::size_t cells = m.grid.cells();
 
     // Right-hand side: applied body forces, minus the effect of prescribed
     // displacements (zero for clamps, but kept general).
-    std::vector<double> px(m.grid.cells(), 0.0), py(m.grid.cells(), 0.0), gx(m.grid.cells()), gy(m.grid.cells());
+    std::vector<double> px(cells, 0.0), py(cells, 0.0), gx(cells, 0.0), gy(cells, 0.0);
     bool prescribed = false;
     for (auto c : m.points) {
       if (m.constrained[c] & kConstrainX) prescribed |= (px[c] = f.ux[c]) != 0.0;
       if (m.constrained[c] & kConstrainY) prescribed |= (py[c] = f.uy[c]) != 0.0;
     }
     if (prescribed) m.linear_force(px.data(), py.data(), gx.data(), gy.data());
-    Eigen::VectorXd b(dofs.size());
-    for (Eigen::Index i = 0; i < dofs.size(); ++i) {
-      const auto c = dofs.cell[i];
-      const bool y = dofs.component[i] != 0;
-      const double body = f.bx.empty() ? 0.0 : (y ? f.by[c] : f.bx[c]);
-      b(i) = body + (prescribed ? (y ? gy[c] : gx[c]) : 0.0);
-    }
+    CellVector b(cells);
+    const bool body = !f.bx.empty();
+    dofs.each([&](std::ptrdiff_t c, bool fx, bool fy) {
+      if (fx) b.x[c] = (body ? f.bx[c] : 0.0) + (prescribed ? gx[c] : 0.0);
+      if (fy) b.y[c] = (body ? f.by[c] : 0.0) + (prescribed ? gy[c] : 0.0);
+    });
 
     std::vector<double> bound, dgx, dgy;
     m.stiffness_rows(bound, dgx, dgy);
-    Eigen::VectorXd inv(dofs.size());
-    for (Eigen::Index i = 0; i < dofs.size(); ++i) {
-      const auto c = dofs.cell[i];
-      double d = dofs.component[i] ? dgy[c] : dgx[c];
-      if (!(d > 0.0)) d = bound[c] > 0.0 ? bound[c] : 1.0;
-      inv(i) = 1.0 / d;
-    }
+    CellVector inv(cells);
+    auto inverse = [&](double d, std::ptrdiff_t c) { return 1.0 / (d > 0.0 ? d : bound[c] > 0.0 ? bound[c] : 1.0); };
+    dofs.each([&](std::ptrdiff_t c, bool fx, bool fy) {
+      if (fx) inv.x[c] = inverse(dgx[c], c);
+      if (fy) inv.y[c] = inverse(dgy[c], c);
+    });
 
-    CgOperator K(m, dofs, host, max_it);
-    Eigen::ConjugateGradient<CgOperator, Eigen::Lower | Eigen::Upper, JacobiPreconditioner> cg;
-    K.report_residual(cg.preconditioner().residual(), tol);
-    cg.setTolerance(tol);
-    cg.setMaxIterations(max_it);
-    cg.compute(K);
-    cg.preconditioner().set_diagonal(inv);
-    cg.preconditioner().watch_residual(b.norm());
-    Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs.size());
-    bool interrupted = false;
-    try {
-      u = cg.solve(b);
-    } catch (const Interrupted&) {
-      interrupted = true;
-    }
-    if (!interrupted) {
-      for (Eigen::Index i = 0; i < dofs.size(); ++i) (dofs.component[i] ? f.uy : f.ux)[dofs.cell[i]] = u(i);
+    CgOperator K(m, dofs, host);
+    CellVector u(cells);
+    const CgResult res = solve_cg(K, dofs, b, inv, tol, max_it, u);
+    if (!res.interrupted) {
+      dofs.each([&](std::ptrdiff_t c, bool fx, bool fy) {
+        if (fx) f.ux[c] = u.x[c];
+        if (fy) f.uy[c] = u.y[c];
+      });
     }
     // Final nonlinear force, for the outputs and the finiteness check.
     m.internal_force(false);
-    host.check_finite(static_cast<long>(cg.iterations()), 0.0);
-    host.end_statics(static_cast<long>(cg.iterations()), !interrupted && cg.info() == Eigen::Success, cg.error());
+    host.check_finite(res.iterations, 0.0);
+    host.end_statics(res.iterations, res.converged, res.error);
   }
 
  private:

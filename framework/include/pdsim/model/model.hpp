@@ -15,6 +15,7 @@
 #include "pdsim/lattice/grid.hpp"
 #include "pdsim/model/boundary.hpp"
 #include "pdsim/model/fields.hpp"
+#include "pdsim/model/global_sum.hpp"
 
 namespace pdsim {
 
@@ -44,6 +45,8 @@ class Model {
   std::vector<std::pair<std::ptrdiff_t, int>> precracked;  // (cell, offset) cut by a pre-crack
   HiddenBonds hidden_bonds;  // (cell, offset) removed by the visibility rule (docs/theory.md §4)
   Fields fields;
+  // Every global sum over the points, in the fixed block order (global_sum.hpp).
+  GlobalSum sums;
   double density = 0.0;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> figures;  // model facts for summary.json

@@ -1,10 +1,11 @@
-# The framework, in four libraries (core <- run, core <- parallel; run and parallel <- study):
+# The framework, in four libraries (core <- parallel <- run <- study):
 #   pdsim_core   lattice, bonds, kernels, materials, the plugin interfaces and
 #                registry, params, the scene schema and validation, the model.
 #                Plugins link this alone; its installed headers name neither
 #                toml++ nor VTK (cmake/PdsimSdk.cmake installs them).
 #   pdsim_run    the run of one scene: Simulation, boundary conditions, the
-#                stable step, outputs (VTK frames, pictures), checkpoints.
+#                stable step, outputs (VTK frames, pictures), checkpoints;
+#                a scene split over ranks talks to them through pdsim_parallel.
 #   pdsim_parallel  the ranks of an MPI job, or one process (docs/mpi.md):
 #                the only library that links MPI.
 #   pdsim_study  studies, pdsim compare, reports and plots: for the apps and
@@ -81,11 +82,6 @@ add_library(pdsim::core ALIAS pdsim_core)
 add_library(pdsim_core_internal INTERFACE)
 target_link_libraries(pdsim_core_internal INTERFACE pdsim_core tomlplusplus::tomlplusplus)
 
-pdsim_framework_sources(run_sources run output)
-add_library(pdsim_run SHARED ${run_sources})
-target_include_directories(pdsim_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pdsim_run PUBLIC pdsim_core_internal PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS pdsim_run MODULES ${VTK_LIBRARIES})
 
 # pdsim_parallel: the ranks of an MPI job, or one process (pdsim/parallel/ranks.hpp).
 # Only this library includes mpi.h; the others see the interface.
@@ -100,6 +96,13 @@ target_link_libraries(pdsim_parallel PUBLIC pdsim_core)
 if(PDSIM_MPI)
   target_link_libraries(pdsim_parallel PRIVATE MPI::MPI_CXX)
 endif()
+
+# pdsim_run: a scene split over the ranks talks to them through pdsim_parallel.
+pdsim_framework_sources(run_sources run output)
+add_library(pdsim_run SHARED ${run_sources})
+target_include_directories(pdsim_run PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pdsim_run PUBLIC pdsim_core_internal pdsim_parallel PRIVATE nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS pdsim_run MODULES ${VTK_LIBRARIES})
 
 pdsim_framework_sources(study_sources study compare)
 add_library(pdsim_study SHARED ${study_sources})

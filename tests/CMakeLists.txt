@@ -135,5 +135,23 @@ if(PDSIM_MPI AND PDSIM_MPIEXEC)
              COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/kill_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\"")
     list(APPEND pdsim_mpi_tests Mpi.KilledRankEndsTheStudyAndResumeCompletesIt)
   endif()
+  # One scene split over the ranks, compared with one process bit for bit;
+  # same_run.py reads the frames through VTK's Python module.
+  if(Python3_EXECUTABLE)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import vtk, numpy" RESULT_VARIABLE pdsim_no_vtk_python
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(pdsim_no_vtk_python EQUAL 0)
+      foreach(np 2 3 4)
+        add_test(NAME Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess
+                 COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np} \"${Python3_EXECUTABLE}\" \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
+        list(APPEND pdsim_mpi_tests Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess)
+      endforeach()
+    else()
+      message(STATUS "No vtk and numpy for ${Python3_EXECUTABLE}: the split-scene MPI tests are not registered")
+    endif()
+  endif()
+  add_test(NAME Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3
+           COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_failure_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" 3")
+  list(APPEND pdsim_mpi_tests Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3)
   set_tests_properties(${pdsim_mpi_tests} PROPERTIES ENVIRONMENT "${pdsim_mpi_env}" TIMEOUT 120 LABELS mpi)
 endif()

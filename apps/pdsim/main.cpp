@@ -13,6 +13,7 @@
 #include "pdsim/plugin/plugin_abi.hpp"
 #include "pdsim/plugin/registry.hpp"
 #include "pdsim/run/interrupt.hpp"
+#include "pdsim/run/rank_links.hpp"
 #include "pdsim/run/simulation.hpp"
 #include "pdsim/scene/scene.hpp"
 #include "pdsim/util/format.hpp"
@@ -20,6 +21,10 @@
 namespace {
 
 using namespace pdsim;
+
+// A scene split over the ranks (pdsim run on several ranks): they all wait
+// on each other at every step.
+bool g_split_run = false;
 
 void load_plugins(Registry& registry, const cli::Options& o) {
   for (const auto& dir : o.plugin_paths) {
@@ -53,7 +58,7 @@ int command_check(const Registry& registry, const cli::Options& o) {
 
 int command_run(const Registry& registry, const cli::Options& o) {
   install_interrupt_handlers();
-  cli::require_one_rank(o.command);
+  g_split_run = ranks::count() > 1;
   const Scene scene = load_scene(scene_argument(o), o.overrides, registry);
   print_warnings(scene.warnings());
   RunOptions ro;
@@ -62,6 +67,7 @@ int command_run(const Registry& registry, const cli::Options& o) {
   ro.quiet = o.quiet;
   ro.overwrite = o.overwrite;
   ro.resume = o.resume;
+  ro.split_over_ranks = g_split_run;
   Simulation sim(scene, registry, ro);
   const int code = sim.run();
   const RunSummary& s = sim.summary();
@@ -102,11 +108,12 @@ int dispatch(const cli::Options& o, Registry& registry, const std::vector<std::s
 }
 
 // A failure that only this rank knows of ends the whole job (docs/mpi.md):
-// the other ranks may be waiting for this one.  An input error is found the
-// same way on every rank, so each ends by itself and rank 0 alone reports it.
+// the other ranks may be waiting for this one (in a split run, rank 0 too).
+// An input error is found the same way on every rank, so each ends by
+// itself and rank 0 alone reports it.
 int fail(std::ostream& err, const std::string& message, int code) {
-  if (ranks::count() > 1 && !ranks::is_root()) {
-    err << "pdsim: rank " << ranks::rank() << ": " << message << "\n";
+  if (ranks::count() > 1 && (!ranks::is_root() || g_split_run)) {
+    err << "pdsim: " << (ranks::is_root() ? "" : "rank " + std::to_string(ranks::rank()) + ": ") << message << "\n";
     err.flush();
     ranks::abort_all(code);
   }
@@ -138,6 +145,8 @@ int main(int argc, char** argv) {
     }
     try {
       return dispatch(cli::parse(argc, argv), registry, std::vector<std::string>(argv, argv + argc));
+    } catch (const PeerFailure& e) {
+      return e.exit_code();  // rank 0 reported it
     } catch (const InputError& e) {
       for (const auto& m : e.messages()) std::cerr << m << "\n";
       if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Input errors under mpirun -np NP: reported once, with the text and the exit
-# code of one process: an invalid study, and `pdsim run` of one scene on
-# several ranks (not supported yet, docs/mpi.md).  `mpirun -np 1 pdsim run`
+# code of one process: an invalid study, and `pdsim run` on several ranks of
+# a scene with damage (not supported there yet, docs/mpi.md).  `mpirun -np 1 pdsim run`
 # gives the energy.csv and crack.csv of a plain run, byte for byte.
 #   errors_test.sh PDSIM MPIRUN NP
 set -uo pipefail
@@ -38,7 +38,7 @@ while IFS= read -r line; do
   [ "$(grep -cxF -- "$line" ranks2.log)" -eq 1 ] || fail "not once on $np ranks: $line"
 done <serial2.log
 
-# One scene on several ranks: an input error, once.
+# A scene with damage on several ranks: an input error, once.
 on_ranks "$np" "$pdsim" run tiny.toml --out run >run.log 2>&1
 run_rc=$?
 cat run.log

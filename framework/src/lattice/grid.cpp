@@ -2,8 +2,8 @@
 
 namespace pdsim {
 
-Grid::Grid(int nx, int ny, int pad, double dx, Vec2 origin)
-    : nx_(nx), ny_(ny), pad_(pad), stride_(nx + 2 * pad), dx_(dx), origin_(origin) {
+Grid::Grid(int nx, int ny, int pad, double dx, Vec2 origin, int row0)
+    : nx_(nx), ny_(ny), pad_(pad), row0_(row0), stride_(nx + 2 * pad), dx_(dx), origin_(origin) {
   kind_.assign(static_cast<std::size_t>(stride_) * (ny + 2 * pad), 0);
 }
 

@@ -390,7 +390,7 @@ void ModelBuilder::build_bonds() {
   BondSystem& B = m_->bonds;
   B.channels = m_->material->channels();
   if (m_->damage) B.channels.add(Channel::CriticalExtension);
-  B.has_bond_state = static_cast<bool>(m_->damage) || !cracked_.empty();
+  B.has_bond_state = static_cast<bool>(m_->damage) || precracks_anywhere_;
   PointClasses pc = classify_points();
   fill_deep_tables(pc.representative);
   merge_short_deep_runs(pc.table_of);

@@ -82,14 +82,45 @@ KernelArgs Model::kernel_args(FieldView view, bool test_damage) {
   return a;
 }
 
+namespace {
+double* data_or_null(std::vector<double>& v) {
+  return v.empty() ? nullptr : v.data();
+}
+}  // namespace
+
+std::array<double*, 4> Model::dilatations() {
+  return {data_or_null(fields.theta), data_or_null(fields.htheta[0]), data_or_null(fields.htheta[1]),
+          data_or_null(fields.htheta[2])};
+}
+
 // Runs phase one for every block, then phase two for every block, over the
 // OpenMP threads.  An exception thrown by a plugin inside a block is carried
 // out of the parallel region and rethrown here, with the plugin still loaded.
+// On a subdomain the ghosts of what phase one wrote (`between`) are
+// refreshed between the phases, by the main thread alone (MPI is funneled),
+// and by every rank even after a failure here, so that none waits.
 template <class Phase1, class Phase2>
-void Model::two_phase(Phase1&& first, Phase2&& second) {
+void Model::two_phase(Phase1&& first, Phase2&& second, std::span<double* const> between) {
   std::exception_ptr error;
   std::mutex error_mutex;
   const long nblocks = static_cast<long>(blocks_.size());
+  auto guarded = [&](auto& phase, long b) {
+    try {
+      phase(blocks_[b]);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+    }
+  };
+  if (subdomain.split()) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long b = 0; b < nblocks; ++b) guarded(first, b);
+    refresh_ghosts(between);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long b = 0; b < nblocks; ++b) guarded(second, b);
+    if (error) std::rethrow_exception(error);
+    return;
+  }
 #pragma omp parallel
   {
 #pragma omp for schedule(dynamic, 1)
@@ -118,9 +149,10 @@ void Model::internal_force(bool test_damage) {
   const auto t0 = std::chrono::steady_clock::now();
   FieldView view{fields.ux.data(), fields.uy.data(), fields.fx.data(), fields.fy.data(),
                  fields.theta.empty() ? nullptr : fields.theta.data()};
+  refresh_ghosts(std::array<double*, 2>{fields.ux.data(), fields.uy.data()});
   const KernelArgs args = kernel_args(view, test_damage);
   const Material& mat = *material;
-  two_phase([&](Block b) { mat.precompute(args, b); }, [&](Block b) { mat.force(args, b); });
+  two_phase([&](Block b) { mat.precompute(args, b); }, [&](Block b) { mat.force(args, b); }, dilatations());
   ++force_evaluations_;
   force_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -128,9 +160,13 @@ void Model::internal_force(bool test_damage) {
 void Model::linear_force(const double* ux, const double* uy, double* fx, double* fy) {
   const auto t0 = std::chrono::steady_clock::now();
   FieldView view{ux, uy, fx, fy, fields.theta.empty() ? nullptr : fields.theta.data()};
+  // The caller's displacement arrays span the grid: their ghost rows are
+  // this rank's to fill.
+  refresh_ghosts(std::array<double*, 2>{const_cast<double*>(ux), const_cast<double*>(uy)});
   const KernelArgs args = kernel_args(view, false);
   const Material& mat = *material;
-  two_phase([&](Block b) { mat.linear_precompute(args, b); }, [&](Block b) { mat.linear_force(args, b); });
+  two_phase([&](Block b) { mat.linear_precompute(args, b); }, [&](Block b) { mat.linear_force(args, b); },
+            dilatations());
   ++linear_evaluations_;
   linear_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -139,10 +175,12 @@ void Model::energy_density(std::vector<double>& W) {
   W.assign(grid.cells(), 0.0);
   FieldView view{fields.ux.data(), fields.uy.data(), nullptr, nullptr,
                  fields.theta.empty() ? nullptr : fields.theta.data()};
+  refresh_ghosts(std::array<double*, 2>{fields.ux.data(), fields.uy.data()});
   const KernelArgs args = kernel_args(view, false);
   const Material& mat = *material;
   double* out = W.data();
-  two_phase([&](Block b) { mat.precompute(args, b); }, [&](Block b) { mat.energy_density(args, b, out); });
+  two_phase([&](Block b) { mat.precompute(args, b); }, [&](Block b) { mat.energy_density(args, b, out); },
+            dilatations());
 }
 
 double Model::strain_energy() {
@@ -161,7 +199,8 @@ void Model::stiffness_rows(std::vector<double>& bound, std::vector<double>& diag
   const Material& mat = *material;
   two_phase(
       [&](Block b) { mat.stiffness_rows(args, b, 0, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); },
-      [&](Block b) { mat.stiffness_rows(args, b, 1, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); });
+      [&](Block b) { mat.stiffness_rows(args, b, 1, scratch.data(), bound.data(), diag_x.data(), diag_y.data()); },
+      std::array<double*, 4>{scratch.data(), bound.data(), diag_x.data(), diag_y.data()});
 }
 
 // Calls fn(k, j, offset or -1, alive) for every existing bond of every point.

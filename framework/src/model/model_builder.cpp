@@ -11,17 +11,21 @@
 
 namespace pdsim {
 
-std::unique_ptr<Model> Model::build(const Scene& scene, const Registry& registry, ModelNeeds needs) {
-  return ModelBuilder(scene, registry, needs).build();
+std::unique_ptr<Model> Model::build(const Scene& scene, const Registry& registry, ModelNeeds needs,
+                                    std::shared_ptr<const RankLinks> ranks) {
+  return ModelBuilder(scene, registry, needs, std::move(ranks)).build();
 }
 
-ModelBuilder::ModelBuilder(const Scene& scene, const Registry& registry, ModelNeeds needs)
-    : scene_(scene), registry_(registry), needs_(needs), m_(std::make_unique<Model>()) {}
+ModelBuilder::ModelBuilder(const Scene& scene, const Registry& registry, ModelNeeds needs,
+                           std::shared_ptr<const RankLinks> ranks)
+    : scene_(scene), registry_(registry), needs_(needs), ranks_(std::move(ranks)), m_(std::make_unique<Model>()) {}
 
 std::unique_ptr<Model> ModelBuilder::build() {
   m_->context = scene_.context();
   m_->body = Body::from_scene(scene_.root());
+  m_->links = ranks_;
   create_plugins();
+  refuse_what_ranks_cannot_split();
   build_lattice();
   m_->hidden_bonds = find_hidden_bonds(m_->body, m_->grid, m_->bonds.stencil, m_->points);
   assign_grains();
@@ -35,6 +39,7 @@ std::unique_ptr<Model> ModelBuilder::build() {
                                         : 1.0);
   build_bonds();
   if (m_->bonds.use_neighbour_list) build_neighbour_list();
+  if (m_->subdomain.split()) keep_owned_rows();
   allocate_fields();
   make_blocks();
   m_->material->report(*m_, m_->warnings, m_->figures);
@@ -87,44 +92,61 @@ void ModelBuilder::build_lattice() {
   body_nx_ = std::max(1, static_cast<int>(std::ceil(cells_x - 1e-9)));
   body_ny_ = std::max(1, static_cast<int>(std::ceil(cells_y - 1e-9)));
   body_i0_ = layers_.left;
-  body_j0_ = layers_.bottom;
   const int nx = body_nx_ + layers_.left + layers_.right;
   const int ny = body_ny_ + layers_.bottom + layers_.top;
   const Vec2 origin{box.min.x + (0.5 - layers_.left) * dx, box.min.y + (0.5 - layers_.bottom) * dx};
-  m_->grid = Grid(nx, ny, stencil.radius, dx, origin);
+  const Subdomain sd = split_rows(nx, ny, stencil.radius, origin, dx);
+  m_->subdomain = sd;
+  // Rows are this grid's own from here on: the body's first row lies below
+  // a subdomain's grid when the subdomain starts above it.
+  body_j0_ = layers_.bottom - sd.row0;
+  m_->grid = Grid(nx, sd.rows, stencil.radius, dx, origin, sd.row0);
   Grid& g = m_->grid;
   stencil.lin.resize(stencil.size());
   for (int o = 0; o < stencil.size(); ++o) stencil.lin[o] = stencil.di[o] + stencil.dj[o] * g.stride();
   m_->bonds.stencil = std::move(stencil);
 
-  for (int j = body_j0_; j < body_j0_ + body_ny_; ++j) {
-    for (int i = body_i0_; i < body_i0_ + body_nx_; ++i) {
-      if (m_->body.contains(g.position(i, j))) g.set_kind(g.index(i, j), PointKind::Material);
+  const int i_last = body_i0_ + body_nx_ - 1, j_last = body_j0_ + body_ny_ - 1;
+  // Whether cell (i, j) of the body's rows and columns is in the body; j may
+  // be a row outside this grid (a subdomain's), its position is still exact.
+  auto in_body = [&](int i, int j) {
+    return i >= body_i0_ && i <= i_last && j >= body_j0_ && j <= j_last && m_->body.contains(g.position(i, j));
+  };
+  const int j_lo = std::max(body_j0_, 0), j_hi = std::min(j_last, g.ny() - 1);
+  std::int64_t owned_material = 0;
+  for (int j = j_lo; j <= j_hi; ++j) {
+    for (int i = body_i0_; i <= i_last; ++i) {
+      if (!in_body(i, j)) continue;
+      g.set_kind(g.index(i, j), PointKind::Material);
+      owned_material += j >= sd.first_local() && j < sd.end_local();
     }
   }
-  if (g.count(PointKind::Material) == 0) {
+  if (sum_over_ranks(owned_material) == 0) {
     scene_.section("lattice").fail("spacing", "the body holds no lattice point; decrease the spacing");
   }
   // Layers outside an edge, on the rows (columns) where the body reaches it.
-  const int i_last = body_i0_ + body_nx_ - 1, j_last = body_j0_ + body_ny_ - 1;
-  for (int j = body_j0_; j <= j_last; ++j) {
-    if (g.kind(g.index(body_i0_, j)) == PointKind::Material) {
+  for (int j = j_lo; j <= j_hi; ++j) {
+    if (in_body(body_i0_, j)) {
       for (int i = 0; i < body_i0_; ++i) g.set_kind(g.index(i, j), PointKind::Fictitious);
     }
-    if (g.kind(g.index(i_last, j)) == PointKind::Material) {
+    if (in_body(i_last, j)) {
       for (int i = i_last + 1; i < nx; ++i) g.set_kind(g.index(i, j), PointKind::Fictitious);
     }
   }
   for (int i = body_i0_; i <= i_last; ++i) {
-    if (g.kind(g.index(i, body_j0_)) == PointKind::Material) {
-      for (int j = 0; j < body_j0_; ++j) g.set_kind(g.index(i, j), PointKind::Fictitious);
+    if (in_body(i, body_j0_)) {
+      for (int j = 0; j < std::min(body_j0_, g.ny()); ++j) g.set_kind(g.index(i, j), PointKind::Fictitious);
     }
-    if (g.kind(g.index(i, j_last)) == PointKind::Material) {
-      for (int j = j_last + 1; j < ny; ++j) g.set_kind(g.index(i, j), PointKind::Fictitious);
+    if (in_body(i, j_last)) {
+      for (int j = std::max(j_last + 1, 0); j < g.ny(); ++j) g.set_kind(g.index(i, j), PointKind::Fictitious);
     }
   }
   m_->points = g.points();
-  m_->sums = GlobalSum(0, 0, g.ny());
+  m_->sums = GlobalSum(sd.row0, sd.first_row, sd.end_row - sd.first_row);
+  if (sd.split()) {
+    const RankLinks& l = *m_->links;
+    m_->sums.set_ranks(l.gather_all, l.max_all);
+  }
 }
 
 void ModelBuilder::assign_grains() {
@@ -224,7 +246,9 @@ void ModelBuilder::apply_boundaries() {
         if (grown.contains(g.position(c))) grp.cells.push_back(c);
       }
     }
-    if (grp.cells.empty()) {
+    std::int64_t owned_cells = 0;
+    for (auto c : grp.cells) owned_cells += owned(c);
+    if (sum_over_ranks(owned_cells) == 0) {
       b.source.fail(b.by_side() ? "side" : "region", "boundary '" + grp.name + "' selects no points");
     }
     grp.traction = b.traction;
@@ -279,16 +303,18 @@ void ModelBuilder::mark_no_fail() {
       }
       if (in) {
         m_->no_fail[c] = 1;
-        ++marked;
+        marked += owned(c);
       }
     }
-    if (marked == 0) z.source.fail(z.at.side ? "side" : "region", "this no-fail region holds no points");
+    if (sum_over_ranks(static_cast<std::int64_t>(marked)) == 0)
+      z.source.fail(z.at.side ? "side" : "region", "this no-fail region holds no points");
   }
 }
 
 void ModelBuilder::find_precracks() {
   const auto& cracks = m_->body.cracks();
   if (cracks.empty()) return;
+
   const Grid& g = m_->grid;
   const Stencil& st = m_->bonds.stencil;
   const double reach = (st.radius + 1) * g.dx();
@@ -309,6 +335,7 @@ void ModelBuilder::find_precracks() {
       }
     }
   }
+  precracks_anywhere_ = sum_over_ranks(!cracked_.empty()) > 0;
 }
 
 void ModelBuilder::compute_corrections() {
@@ -350,10 +377,11 @@ void ModelBuilder::report_fallbacks() {
   const std::string name = scene_.section("corrections").string("surface");
   m_->correction_name = name;
   if (m_->bonds.weights.empty()) return;
+  Vec2 at = m_->grid.position(factors_.worst_cell);
+  if (m_->subdomain.split()) gather_fallbacks(at);
   m_->correction_fallback_points = factors_.fallback_points;
   m_->correction_fallback = std::move(factors_.fallback);
   if (factors_.fallback_points == 0) return;
-  const Vec2 at = m_->grid.position(factors_.worst_cell);
   m_->warnings.push_back("surface correction '" + name + "': " + std::to_string(factors_.fallback_points) +
                          " points fell back towards the scalar rule (their energy is not exact for every strain; in "
                          "practice the points near convex corners); the worst, with a relative moment residual of " +

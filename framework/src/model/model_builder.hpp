@@ -13,7 +13,7 @@ class Microstructure;
 
 class ModelBuilder {
  public:
-  ModelBuilder(const Scene& scene, const Registry& registry, ModelNeeds needs);
+  ModelBuilder(const Scene& scene, const Registry& registry, ModelNeeds needs, std::shared_ptr<const RankLinks> ranks);
   std::unique_ptr<Model> build();
 
  private:
@@ -30,6 +30,8 @@ class ModelBuilder {
   };
 
   void create_plugins();
+  void refuse_what_ranks_cannot_split() const;
+  Subdomain split_rows(int nx, int ny, int radius, Vec2 origin, double dx) const;
   void build_lattice();
   void assign_grains();
   void apply_boundaries();
@@ -37,6 +39,7 @@ class ModelBuilder {
   void find_precracks();
   void compute_corrections();
   void report_fallbacks();
+  void gather_fallbacks(Vec2& worst_at);
   void build_bonds();
   PointClasses classify_points() const;
   void merge_short_deep_runs(std::vector<int>& table_of) const;
@@ -50,7 +53,11 @@ class ModelBuilder {
   void count_families();
   void build_neighbour_list();
   void allocate_fields();
+  void keep_owned_rows();
   void make_blocks();
+  // Sums over the ranks (one process: the value itself).
+  std::int64_t sum_over_ranks(std::int64_t mine) const;
+  bool owned(std::ptrdiff_t c) const;
 
   std::vector<std::ptrdiff_t> side_cells(Side side, int layers, bool fictitious) const;
   BondValues bond_coefs(std::ptrdiff_t k, int o) const;
@@ -61,11 +68,15 @@ class ModelBuilder {
   const Scene& scene_;
   const Registry& registry_;
   ModelNeeds needs_;
+  std::shared_ptr<const RankLinks> ranks_;
   std::unique_ptr<Model> m_;
   std::shared_ptr<Microstructure> microstructure_;
   SideLayers layers_;
   int body_i0_ = 0, body_j0_ = 0, body_nx_ = 0, body_ny_ = 0;  // body cells inside the grid
   std::unordered_set<std::uint64_t> cracked_;
+  // Whether a pre-crack cuts a bond on any rank: every rank of a split run
+  // then keeps bond state, even one whose rows no pre-crack reaches.
+  bool precracks_anywhere_ = false;
   std::size_t stencil_size_ = 0;
   PointFactors factors_;
   std::vector<EnergyTerm> terms_;

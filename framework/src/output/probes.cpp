@@ -11,12 +11,16 @@ namespace pdsim {
 
 double interpolate(const Grid& g, const std::vector<double>& field, Vec2 p) {
   const double fx = (p.x - g.origin().x) / g.dx(), fy = (p.y - g.origin().y) / g.dx();
+  // Rows of the whole lattice (a subdomain's grid starts at row0).
   int i0 = static_cast<int>(std::floor(fx)), j0 = static_cast<int>(std::floor(fy));
+  const int r0 = g.row0();
+  auto inside = [&](int i, int j) { return g.inside(i, j - r0); };
+  auto index = [&](int i, int j) { return g.index(i, j - r0); };
   // Stay on a cell whose four corners exist, moving by one toward the body
   // when p lies just outside the outermost points (linear extrapolation).
   auto corners_exist = [&](int i, int j) {
-    return g.inside(i, j) && g.inside(i + 1, j + 1) && g.exists(g.index(i, j)) && g.exists(g.index(i + 1, j)) &&
-           g.exists(g.index(i, j + 1)) && g.exists(g.index(i + 1, j + 1));
+    return inside(i, j) && inside(i + 1, j + 1) && g.exists(index(i, j)) && g.exists(index(i + 1, j)) &&
+           g.exists(index(i, j + 1)) && g.exists(index(i + 1, j + 1));
   };
   if (!corners_exist(i0, j0)) {
     int best_i = i0, best_j = j0;
@@ -33,7 +37,7 @@ double interpolate(const Grid& g, const std::vector<double>& field, Vec2 p) {
     if (!found) {
       // Nearest existing point within one cell.
       const int ni = static_cast<int>(std::lround(fx)), nj = static_cast<int>(std::lround(fy));
-      if (g.inside(ni, nj) && g.exists(g.index(ni, nj))) return field[g.index(ni, nj)];
+      if (inside(ni, nj) && g.exists(index(ni, nj))) return field[index(ni, nj)];
       return std::nan("");
     }
     i0 = best_i;
@@ -41,8 +45,8 @@ double interpolate(const Grid& g, const std::vector<double>& field, Vec2 p) {
   }
   const double t = fx - i0, s = fy - j0;
   if (t < -0.75 || t > 1.75 || s < -0.75 || s > 1.75) return std::nan("");
-  return (1 - t) * (1 - s) * field[g.index(i0, j0)] + t * (1 - s) * field[g.index(i0 + 1, j0)] +
-         (1 - t) * s * field[g.index(i0, j0 + 1)] + t * s * field[g.index(i0 + 1, j0 + 1)];
+  return (1 - t) * (1 - s) * field[index(i0, j0)] + t * (1 - s) * field[index(i0 + 1, j0)] +
+         (1 - t) * s * field[index(i0, j0 + 1)] + t * s * field[index(i0 + 1, j0 + 1)];
 }
 
 std::vector<ProbeSample> sample_line(const Grid& g, const std::vector<double>& ux, const std::vector<double>& uy,

@@ -58,6 +58,45 @@ Message receive_any(int tag) {
   return m;
 }
 
+std::vector<double> gather_all(const std::vector<double>& mine) {
+  if (!g_started) return mine;
+  std::vector<int> counts(static_cast<std::size_t>(g_count)), at(static_cast<std::size_t>(g_count), 0);
+  const int n = static_cast<int>(mine.size());
+  check(MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Allgather");
+  int total = 0;
+  for (int r = 0; r < g_count; ++r) {
+    at[static_cast<std::size_t>(r)] = total;
+    total += counts[static_cast<std::size_t>(r)];
+  }
+  std::vector<double> all(static_cast<std::size_t>(total));
+  check(MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), at.data(), MPI_DOUBLE, MPI_COMM_WORLD),
+        "MPI_Allgatherv");
+  return all;
+}
+
+double max_all(double mine) {
+  if (!g_started) return mine;
+  double out = mine;
+  check(MPI_Allreduce(&mine, &out, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+std::int64_t sum_all(std::int64_t mine) {
+  if (!g_started) return mine;
+  std::int64_t out = mine;
+  check(MPI_Allreduce(&mine, &out, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+  return out;
+}
+
+void exchange(int to, const std::vector<double>& send, int from, std::vector<double>& receive) {
+  if (!g_started) throw std::logic_error("ranks::exchange before MPI started");
+  constexpr int kTag = 7;
+  check(MPI_Sendrecv(send.data(), to >= 0 ? static_cast<int>(send.size()) : 0, MPI_DOUBLE, to >= 0 ? to : MPI_PROC_NULL,
+                     kTag, receive.data(), from >= 0 ? static_cast<int>(receive.size()) : 0, MPI_DOUBLE,
+                     from >= 0 ? from : MPI_PROC_NULL, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+        "MPI_Sendrecv");
+}
+
 void abort_all(int exit_code) {
   if (g_started) MPI_Abort(MPI_COMM_WORLD, exit_code);
   std::exit(exit_code);

@@ -24,6 +24,18 @@ void send(int, int, const std::string&) {
 Message receive_any(int) {
   throw std::logic_error("ranks::receive_any on a build without MPI");
 }
+std::vector<double> gather_all(const std::vector<double>& mine) {
+  return mine;
+}
+double max_all(double mine) {
+  return mine;
+}
+std::int64_t sum_all(std::int64_t mine) {
+  return mine;
+}
+void exchange(int to, const std::vector<double>&, int from, std::vector<double>&) {
+  if (to >= 0 || from >= 0) throw std::logic_error("ranks::exchange on a build without MPI");
+}
 void abort_all(int exit_code) {
   std::exit(exit_code);
 }

@@ -1,9 +1,12 @@
 #include "pdsim/run/output_writer.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
 #include "pdsim/output/field_picture.hpp"
 #include "pdsim/output/probes.hpp"
@@ -95,21 +98,74 @@ PointCloud OutputWriter::frame_cloud(const Model& m) const {
 void OutputWriter::write_frame(const Model& m, long step, double time) {
   if (!frames_) return;
   char name[64];
-  std::snprintf(name, sizeof(name), "_%06ld.vtu", step);
-  const std::string file = stem_ + name;
-  write_vtu(dir_ / file, frame_cloud(m));
-  pvd_.add(time, file);
+  std::snprintf(name, sizeof(name), "_%06ld", step);
+  const std::string frame = stem_ + name;
+  if (!m.subdomain.split()) {
+    write_vtu(dir_ / (frame + ".vtu"), frame_cloud(m));
+    pvd_.add(time, frame + ".vtu");
+    return;
+  }
+  // One piece per rank; rank 0 lists the frame only once every piece is
+  // written, so that no .pvd lists a partial frame.
+  const PointCloud piece = frame_cloud(m);
+  auto piece_name = [&](int r) { return frame + "_" + std::to_string(r) + ".vtu"; };
+  std::int64_t failed = 0;
+  try {
+    write_vtu(dir_ / piece_name(m.subdomain.rank), piece);
+  } catch (const OutputError&) {
+    failed = 1;
+    if (m.links->sum_all(failed) != 0) throw;
+  }
+  if (m.links->sum_all(failed) != 0) throw OutputError("another rank could not write its piece of " + frame);
+  if (m.subdomain.rank != 0) return;
+  std::vector<std::string> pieces;
+  for (int r = 0; r < m.subdomain.ranks; ++r) pieces.push_back(piece_name(r));
+  write_pvtu(dir_ / (frame + ".pvtu"), piece, pieces);
+  pvd_.add(time, frame + ".pvtu");
 }
+
+namespace {
+
+// On a split lattice each sample is interpolated by the rank owning the
+// row it lies in (the rows around it are that rank's own or ghosts); rank
+// 0 gathers them.
+void gather_owned_samples(const Model& m, std::vector<ProbeSample>& samples) {
+  const Subdomain& sd = m.subdomain;
+  const Grid& g = m.grid;
+  std::vector<double> mine;
+  for (const auto& s : samples) {
+    const int row = std::clamp(static_cast<int>(std::floor((s.y - g.origin().y) / g.dx())), 0, sd.total_rows - 1);
+    const bool owned = row >= sd.first_row && row < sd.end_row;
+    mine.insert(mine.end(), {owned ? 1.0 : 0.0, s.ux, s.uy, s.damage});
+  }
+  const std::vector<double> all = m.links->gather_all(mine);
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    for (std::size_t r = 0; r < all.size() / mine.size(); ++r) {
+      const double* v = all.data() + r * mine.size() + 4 * k;
+      if (v[0] == 0.0) continue;
+      samples[k].ux = v[1];
+      samples[k].uy = v[2];
+      samples[k].damage = v[3];
+      break;
+    }
+  }
+}
+
+}  // namespace
 
 void OutputWriter::write_probes(const Model& m) {
   const auto probes = output_.tables("probe");
   if (probes.empty()) return;
-  ensure_directory(dir_ / "probes");
-  const auto phi = m.bonds.has_bond_state ? m.damage_index() : std::vector<double>{};
+  const bool root = !m.subdomain.split() || m.subdomain.rank == 0;
+  if (root) ensure_directory(dir_ / "probes");
+  auto phi = m.bonds.has_bond_state ? m.damage_index() : std::vector<double>{};
+  // The damage of the ghost points, computed by their owners.
+  if (!phi.empty()) m.refresh_ghosts(std::array<double*, 1>{phi.data()});
   for (const auto& p : probes) {
-    const auto samples = sample_line(m.grid, m.fields.ux, m.fields.uy, phi, p.vec2("from"), p.vec2("to"),
-                                     static_cast<int>(p.integer("points")));
-    write_probe_csv(dir_ / "probes" / (p.string("name") + ".csv"), samples);
+    auto samples = sample_line(m.grid, m.fields.ux, m.fields.uy, phi, p.vec2("from"), p.vec2("to"),
+                               static_cast<int>(p.integer("points")));
+    if (m.subdomain.split()) gather_owned_samples(m, samples);
+    if (root) write_probe_csv(dir_ / "probes" / (p.string("name") + ".csv"), samples);
   }
 }
 

@@ -21,6 +21,9 @@ std::string summary_json(const RunSummary& s) {
   j["fictitious_points"] = s.fictitious_points;
   j["bonds"] = s.bonds;
   j["threads"] = s.threads;
+  j["ranks"] = s.ranks;
+  if (s.ranks > 1)
+    j["subdomains"] = {{"ghost_fraction", s.ghost_fraction}, {"halo_bytes_per_step", s.halo_bytes_per_step}};
   j["wall_seconds"] = s.wall_seconds;
   j["setup_seconds"] = s.setup_seconds;
   j["force_seconds"] = s.force_seconds;

@@ -16,6 +16,7 @@
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/output_writer.hpp"
 #include "pdsim/run/progress.hpp"
+#include "pdsim/run/rank_links.hpp"
 #include "pdsim/run/stable_step.hpp"
 #include "pdsim/scene/scene.hpp"
 #include "pdsim/util/format.hpp"
@@ -52,27 +53,33 @@ void Simulation::setup() {
                              "[damage] or choose an explicit dynamics solver such as velocity_verlet");
   }
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  if (options_.split_over_ranks) links_ = job_rank_links();
   const Params output = scene_.section("output");
   std::filesystem::path dir = options_.out_dir.empty() ? std::filesystem::path(output.string("directory"))
                                                        : std::filesystem::path(options_.out_dir);
   // Before the model is built: refusing a used directory costs nothing.
   if (options_.write_outputs) {
-    prepare_run_directory(dir, options_.resume      ? RunDirectoryMode::Resume
-                               : options_.overwrite ? RunDirectoryMode::Overwrite
-                                                    : RunDirectoryMode::Fresh);
+    on_root([&] {
+      prepare_run_directory(dir, options_.resume      ? RunDirectoryMode::Resume
+                                 : options_.overwrite ? RunDirectoryMode::Overwrite
+                                                      : RunDirectoryMode::Fresh);
+    });
   }
-  model_ = Model::build(scene_, registry_, ModelNeeds{!integrator_->is_static()});
+  model_ = Model::build(scene_, registry_, ModelNeeds{!integrator_->is_static()}, links_);
+  refuse_what_ranks_cannot_write();
   boundaries_ = std::make_unique<BoundaryConditions>(*model_);
 
   std::string stem = std::filesystem::path(scene_.file()).stem().string();
   if (stem.empty()) stem = "scene";
   output_ = std::make_unique<OutputWriter>(dir, stem, output);
   if (options_.write_outputs) {
-    ensure_directory(dir);
-    // Whatever a killed run was writing when it died is removed, by the next
-    // run in that directory, resumed or not.
-    remove_stale_partials(dir);
-    write_file_atomic(dir / "resolved.toml", scene_.resolved_text());
+    on_root([&] {
+      ensure_directory(dir);
+      // Whatever a killed run was writing when it died is removed, by the
+      // next run in that directory, resumed or not.
+      remove_stale_partials(dir);
+      write_file_atomic(dir / "resolved.toml", scene_.resolved_text());
+    });
   }
   if (model_->damage)
     crack_ = std::make_unique<CrackTracker>(*model_, scene_.section("damage").real("cracked_threshold"));
@@ -86,6 +93,7 @@ void Simulation::setup() {
   summary_.fictitious_points = model_->grid.count(PointKind::Fictitious);
   summary_.bonds = model_->bonds.bond_count;
   summary_.has_crack = static_cast<bool>(model_->damage);
+  sum_counts_over_ranks();
 }
 
 // The plugins this run uses, with their libraries, for a message about a
@@ -141,6 +149,8 @@ void Simulation::run_integrator() {
     throw;
   } catch (const OutputError&) {
     throw;
+  } catch (const PeerFailure&) {
+    throw;
   } catch (const std::exception& e) {
     throw PluginFailure(where() + e.what());
   } catch (...) {
@@ -159,6 +169,8 @@ int Simulation::run() {
     if (model_->dynamic()) summary_.steps_completed = current_step_;
     summary_.wall_seconds = earlier_wall_seconds_ + seconds_since(t0);
     if (progress_) progress_->finish();
+    // On several ranks only the failing one gets here, and ends the job.
+    if (links_) return;
     finish_summary();
     if (!options_.write_outputs) return;
     try {
@@ -196,7 +208,7 @@ int Simulation::run() {
     if (sig && model_->dynamic() && last_step > start_step_) write_checkpoint(last_step, summary_.time);
     output_->write_frame(*model_, last_step, summary_.time);
     output_->write_probes(*model_);
-    if (model_->dynamic()) {
+    if (model_->dynamic() && root()) {
       output_->write_energy(*model_, energy_rows_);
       if (crack_) {
         output_->write_crack(crack_->rows());
@@ -207,7 +219,7 @@ int Simulation::run() {
   }
   summary_.wall_seconds = earlier_wall_seconds_ + seconds_since(t0);
   finish_summary();
-  if (options_.write_outputs) write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
+  if (options_.write_outputs && root()) write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
   if (sig == SIGINT) return kExitSigint;
   if (sig == SIGTERM) return kExitSigterm;
   return unconverged ? kExitNotConverged : kExitOk;
@@ -247,6 +259,7 @@ void Simulation::finish_summary() {
   summary_.surface_correction = m.correction_name;
   summary_.correction_fallback_points =
       m.bonds.weights.empty() ? -1 : static_cast<long long>(m.correction_fallback_points);
+  fill_split_summary();
 }
 
 bool Simulation::interrupted() const {
@@ -307,8 +320,8 @@ void Simulation::check_finite(long step, double t) const {
                         (std::isnan(v[c]) ? "NaN"
                          : v[c] > 0       ? "+Inf"
                                           : "-Inf") +
-                        " at point " + std::to_string(p) + " (x = " + format_sig(x.x, 6) +
-                        ", y = " + format_sig(x.y, 6) + ")";
+                        " at point " + std::to_string(point_offset_ + static_cast<long long>(p)) +
+                        " (x = " + format_sig(x.x, 6) + ", y = " + format_sig(x.y, 6) + ")";
       if (summary_.dt > 0 && summary_.dt_stable > 0 && summary_.dt > summary_.dt_stable) {
         msg += "; dt = " + format_sig(summary_.dt) + " s exceeds the stable step " + format_sig(summary_.dt_stable) +
                " s (solver.allow_unstable is set)";
@@ -340,7 +353,7 @@ void Simulation::begin_dynamics(long steps, double dt, const StableStep& stable)
 bool Simulation::end_of_step(long step, double t) {
   Model& m = *model_;
   summary_.time = t;
-  check_finite(step, t);
+  check_finite_on_every_rank(step, t);
   current_step_ = step;
   stepped_ = true;
   boundaries_->accumulate_work(t);  // external work, trapezoidal in time
@@ -357,7 +370,7 @@ bool Simulation::end_of_step(long step, double t) {
   if (progress_) progress_->update(step);
   // A stop asked at the last step changes nothing: the run is complete.
   if (options_.pause && !options_.pause(step) && !last) stop_requested_ = true;
-  return !interrupted();
+  return !any_rank_stopping();
 }
 
 void Simulation::record_energy(double t) {
@@ -391,7 +404,7 @@ bool Simulation::iteration(long it, double residual, double tolerance) {
         std::isnan(residual) ? std::string()
                              : "residual " + format_sig(residual, 3) + " (tolerance " + format_sig(tolerance, 2) + ")");
   }
-  return !interrupted();
+  return !any_rank_stopping();
 }
 
 void Simulation::end_statics(long iterations, bool converged, double residual) {

@@ -19,9 +19,10 @@ namespace {
 // the point alone, so that the subdomains of several ranks draw the
 // vector of one process without a shared random stream.
 double start_component(const Grid& g, std::ptrdiff_t c, int component) {
-  std::uint64_t z = 20261213u + 0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(g.j_of(c)) * 2654435761ull * 4 +
-                                                         static_cast<std::uint64_t>(g.i_of(c)) * 4 +
-                                                         static_cast<std::uint64_t>(component) + 1);
+  std::uint64_t z =
+      20261213u +
+      0x9E3779B97F4A7C15ull * (static_cast<std::uint64_t>(g.global_row(c)) * 2654435761ull * 4 +
+                               static_cast<std::uint64_t>(g.i_of(c)) * 4 + static_cast<std::uint64_t>(component) + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   z ^= z >> 31;

@@ -2,7 +2,9 @@
 // The assembled discretisation of a scene: lattice, grains, boundary groups,
 // bonds and fields, plus the plugins that act on them.  Model::build does
 // all set-up; the integrators drive it through internal_force() and friends.
+#include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "pdsim/model/boundary.hpp"
 #include "pdsim/model/fields.hpp"
 #include "pdsim/model/global_sum.hpp"
+#include "pdsim/model/subdomain.hpp"
 
 namespace pdsim {
 
@@ -28,13 +31,18 @@ struct ModelNeeds {
 
 class Model {
  public:
-  static std::unique_ptr<Model> build(const Scene& scene, const Registry& registry, ModelNeeds needs);
+  // ranks: the ranks the lattice is split over (docs/mpi.md "Subdomains");
+  // null, or one rank: this process holds the whole lattice.
+  static std::unique_ptr<Model> build(const Scene& scene, const Registry& registry, ModelNeeds needs,
+                                      std::shared_ptr<const RankLinks> ranks = nullptr);
 
   // --- the discretisation
   SceneContext context;
   Body body;
   Grid grid;
-  std::vector<std::ptrdiff_t> points;      // existing cells, row-major
+  // Existing cells, row-major; on several ranks the owned ones only (the
+  // grid also holds the ghost rows of subdomain.hpp).
+  std::vector<std::ptrdiff_t> points;
   std::vector<int> grain;                  // per cell (empty: one grain)
   std::vector<double> orientation_deg;     // per grain
   std::vector<Vec2> grain_seeds;           // per grain, when a generator gave them
@@ -47,6 +55,10 @@ class Model {
   Fields fields;
   // Every global sum over the points, in the fixed block order (global_sum.hpp).
   GlobalSum sums;
+  // The rows this rank holds and the ranks it talks to (one process: the
+  // whole lattice, no links).
+  Subdomain subdomain;
+  std::shared_ptr<const RankLinks> links;
   double density = 0.0;
   std::vector<std::string> warnings;
   std::vector<std::pair<std::string, double>> figures;  // model facts for summary.json
@@ -100,18 +112,28 @@ class Model {
   double force_seconds() const { return force_seconds_; }
   std::size_t linear_evaluations() const { return linear_evaluations_; }
   double linear_seconds() const { return linear_seconds_; }
+  // Bytes this rank has sent to its neighbours for the ghost rows.
+  std::size_t halo_bytes_sent() const { return halo_bytes_sent_; }
+
+  // Copies the owned rows the neighbour ranks hold as ghosts into their
+  // ghost rows, for per-cell arrays (null ones are skipped); nothing on one
+  // process.  Every rank calls it with the same arrays.
+  void refresh_ghosts(std::span<double* const> arrays) const;
 
  private:
   friend class ModelBuilder;
   KernelArgs kernel_args(FieldView view, bool test_damage);
   template <class Phase1, class Phase2>
-  void two_phase(Phase1&& first, Phase2&& second);
+  void two_phase(Phase1&& first, Phase2&& second, std::span<double* const> between = {});
+  // What phase one of the force writes and phase two reads at neighbours.
+  std::array<double*, 4> dilatations();
 
   std::vector<Block> blocks_;
   std::size_t force_evaluations_ = 0;
   double force_seconds_ = 0.0;
   std::size_t linear_evaluations_ = 0;
   double linear_seconds_ = 0.0;
+  mutable std::size_t halo_bytes_sent_ = 0;  // refresh_ghosts of output fields counts too
 };
 
 }  // namespace pdsim

@@ -12,6 +12,10 @@ namespace pdsim {
 
 // Writes the cloud as a .vtu, atomically.  Throws OutputError.
 void write_vtu(const std::filesystem::path& path, const PointCloud& cloud);
+// A .pvtu listing the pieces (.vtu files beside it, written by the ranks of
+// a split run) as one data set, with the arrays of `layout` (its values
+// are not read).  Throws OutputError.
+void write_pvtu(const std::filesystem::path& path, const PointCloud& layout, const std::vector<std::string>& pieces);
 // Reads a .vtu back (tests, pdsim compare).  Throws OutputError.
 PointCloud read_vtu(const std::filesystem::path& path);
 

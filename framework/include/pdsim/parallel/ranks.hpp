@@ -5,7 +5,9 @@
 // one rank, and sending or receiving is a logic error.  MPI is only started
 // when the launcher (mpirun) asked for it, so a plain `pdsim run` never pays
 // for MPI's start-up.
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace pdsim::ranks {
 
@@ -29,6 +31,16 @@ void send(int to, int tag, const std::string& text);
 // between polls, so a rank that only coordinates leaves its core to the
 // ranks that compute (OpenMPI's blocking receive would spin on it).
 Message receive_any(int tag);
+// Collectives of the ranks of one run (every rank calls them in the same
+// order).  gather_all: every rank's values, concatenated in rank order, on
+// every rank.  max_all and sum_all: exact in any order.
+std::vector<double> gather_all(const std::vector<double>& mine);
+double max_all(double mine);
+std::int64_t sum_all(std::int64_t mine);
+// Sends `send` to rank `to` and receives from rank `from` into `receive`
+// (sized by the caller); a rank of -1 sends or receives nothing.
+void exchange(int to, const std::vector<double>& send, int from, std::vector<double>& receive);
+
 // Ends every rank of the job at once with the exit code: for a failure on
 // one rank that the others cannot know of, so that none of them hangs.
 [[noreturn]] void abort_all(int exit_code);

@@ -34,6 +34,12 @@ struct RunSummary {
   std::size_t fictitious_points = 0;
   std::size_t bonds = 0;
   int threads = 1;
+  int ranks = 1;
+  // A run split over ranks (docs/mpi.md "Subdomains"): ghost points held
+  // per owned point, and the bytes all ranks send for the ghost rows per
+  // step (statics: per iteration).
+  double ghost_fraction = 0.0;
+  double halo_bytes_per_step = 0.0;
   double wall_seconds = 0.0;
   double setup_seconds = 0.0;
   double force_seconds = 0.0;

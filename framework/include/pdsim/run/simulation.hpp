@@ -12,6 +12,7 @@
 
 #include "pdsim/interfaces/integrator.hpp"
 #include "pdsim/model/model.hpp"
+#include "pdsim/model/subdomain.hpp"
 #include "pdsim/run/output_writer.hpp"
 #include "pdsim/run/run_summary.hpp"
 
@@ -30,6 +31,9 @@ struct RunOptions {
   bool resume = false;     // continue from the newest checkpoint
   bool overwrite = false;  // remove an earlier run's outputs first (else such a directory is refused)
   bool write_outputs = true;
+  // The lattice split over the ranks of this MPI job (pdsim run on several
+  // ranks, docs/mpi.md "Subdomains"); a study's case runs on one rank.
+  bool split_over_ranks = false;
   // A driver that runs the scene a few steps at a time (the Python module,
   // python/src/stepped_run.hpp) gets control on the run's own thread: once
   // set-up is done (step -1, before the integrator starts) and at the end
@@ -91,6 +95,19 @@ class Simulation final : public IntegratorHost {
 
  private:
   void setup();
+  // A run split over ranks (simulation_ranks.cpp, docs/mpi.md "Subdomains").
+  void refuse_what_ranks_cannot_write() const;
+  // Runs fn on rank 0 alone, then every rank learns whether it failed.
+  void on_root(const std::function<void()>& fn);
+  bool root() const { return !links_ || links_->rank == 0; }
+  // Whether any rank was asked to stop (each rank then stops at this step).
+  bool any_rank_stopping();
+  // check_finite, and on several ranks the lowest failing rank's message
+  // (its first point is the first of the whole lattice), the others ending
+  // with its exit code.
+  void check_finite_on_every_rank(long step, double t) const;
+  void sum_counts_over_ranks();
+  void fill_split_summary();
   void record_energy(double t);
   void write_checkpoint(long step, double t);
   bool load_checkpoint();
@@ -103,6 +120,8 @@ class Simulation final : public IntegratorHost {
   const Registry& registry_;
   RunOptions options_;
   Params solver_;
+  std::shared_ptr<const RankLinks> links_;  // null on one process
+  long long point_offset_ = 0;              // owned points on the ranks before this one
   std::unique_ptr<Model> model_;
   std::unique_ptr<BoundaryConditions> boundaries_;
   std::shared_ptr<Integrator> integrator_;

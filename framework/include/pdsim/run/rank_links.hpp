@@ -1,0 +1,25 @@
+#pragma once
+// The ranks of this MPI job as the core's RankLinks (pdsim/model/subdomain.hpp),
+// for a scene split over them; null on one rank.
+#include <memory>
+#include <stdexcept>
+
+#include "pdsim/model/subdomain.hpp"
+
+namespace pdsim {
+
+std::shared_ptr<const RankLinks> job_rank_links();
+
+// A failure another rank reported (rank 0 prints its message): this rank
+// ends with the same exit code, silently.
+class PeerFailure : public std::runtime_error {
+ public:
+  explicit PeerFailure(int exit_code)
+      : std::runtime_error("a failure on another rank"), exit_code_(exit_code) {}
+  int exit_code() const { return exit_code_; }
+
+ private:
+  int exit_code_;
+};
+
+}  // namespace pdsim

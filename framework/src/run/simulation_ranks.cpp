@@ -1,0 +1,113 @@
+// What a run split over ranks does beyond one process's run
+// (docs/mpi.md "Subdomains"): what it refuses, the agreement of the ranks
+// on rank 0's file work and on stopping, and the counts and halo figures of
+// summary.json.
+#include <csignal>
+#include <exception>
+
+#include "pdsim/core/errors.hpp"
+#include "pdsim/run/interrupt.hpp"
+#include "pdsim/run/rank_links.hpp"
+#include "pdsim/run/simulation.hpp"
+#include "pdsim/scene/scene.hpp"
+
+namespace pdsim {
+
+void Simulation::refuse_what_ranks_cannot_write() const {
+  if (!links_) return;
+  const std::string ranks = " is not supported on several ranks yet (this run has " + std::to_string(links_->count) +
+                            "); run the scene as one process (docs/mpi.md)";
+  const Params output = scene_.section("output");
+  if (output.integer("checkpoint_every") > 0) output.fail("checkpoint_every", "a checkpoint" + ranks);
+  if (options_.resume) throw InputError("pdsim run --resume" + ranks);
+  // Pictures are drawn over the whole lattice.
+  if (model_->bonds.has_bond_state && output.boolean("picture")) output.fail("picture", "the damage picture" + ranks);
+}
+
+void Simulation::on_root(const std::function<void()>& fn) {
+  if (!links_) {
+    fn();
+    return;
+  }
+  std::int64_t code = 0;
+  std::exception_ptr error;
+  if (links_->rank == 0) {
+    try {
+      fn();
+    } catch (const InputError&) {
+      code = kExitInvalidInput;
+      error = std::current_exception();
+    } catch (...) {
+      code = kExitFailure;
+      error = std::current_exception();
+    }
+  }
+  const std::int64_t agreed = links_->sum_all(code);
+  if (error) std::rethrow_exception(error);
+  if (agreed != 0) throw PeerFailure(static_cast<int>(agreed));
+}
+
+bool Simulation::any_rank_stopping() {
+  const int mine = interrupt_signal() != 0 ? interrupt_signal() : stop_requested_ ? SIGINT : 0;
+  if (!links_) return mine != 0;
+  const int any = static_cast<int>(links_->max_all(mine));
+  // A rank the signal did not reach stops with the others.
+  if (any != 0 && mine == 0) stop_requested_ = true;
+  return any != 0;
+}
+
+void Simulation::check_finite_on_every_rank(long step, double t) const {
+  if (!links_) {
+    check_finite(step, t);
+    return;
+  }
+  std::exception_ptr error;
+  try {
+    check_finite(step, t);
+  } catch (const NumericalError&) {
+    error = std::current_exception();
+  }
+  const double none = -static_cast<double>(links_->count);
+  const double first = -links_->max_all(error ? -static_cast<double>(links_->rank) : none);
+  if (first == -none) return;
+  if (static_cast<int>(first) == links_->rank) std::rethrow_exception(error);
+  throw PeerFailure(kExitNumerical);
+}
+
+// The points and bonds of the whole lattice, and the first global index of
+// this rank's points (numerical failures name a point by it).
+void Simulation::sum_counts_over_ranks() {
+  if (!links_) return;
+  const RankLinks& l = *links_;
+  const Model& m = *model_;
+  std::int64_t material = 0, fictitious = 0;
+  for (auto c : m.points) {
+    material += m.grid.kind(c) == PointKind::Material;
+    fictitious += m.grid.kind(c) == PointKind::Fictitious;
+  }
+  summary_.points = static_cast<std::size_t>(l.sum_all(material));
+  summary_.fictitious_points = static_cast<std::size_t>(l.sum_all(fictitious));
+  summary_.bonds = static_cast<std::size_t>(l.sum_all(static_cast<std::int64_t>(m.bonds.bond_count)));
+  const std::vector<double> counts = l.gather_all({static_cast<double>(m.points.size())});
+  for (int r = 0; r < l.rank; ++r) point_offset_ += static_cast<long long>(counts[static_cast<std::size_t>(r)]);
+}
+
+void Simulation::fill_split_summary() {
+  summary_.ranks = links_ ? links_->count : 1;
+  if (!links_) return;
+  const RankLinks& l = *links_;
+  const Model& m = *model_;
+  // Ghost points: the grid's existing cells beyond the owned ones.
+  const auto ghosts = static_cast<std::int64_t>(m.grid.points().size() - m.points.size());
+  const double owned = static_cast<double>(l.sum_all(static_cast<std::int64_t>(m.points.size())));
+  summary_.ghost_fraction = owned > 0 ? static_cast<double>(l.sum_all(ghosts)) / owned : 0.0;
+  const double halo = static_cast<double>(l.sum_all(static_cast<std::int64_t>(m.halo_bytes_sent())));
+  const long per = m.dynamic() ? std::max<long>(summary_.steps_completed, 1) : std::max<long>(summary_.iterations, 1);
+  summary_.halo_bytes_per_step = halo / static_cast<double>(per);
+  // Memory per rank: the largest rank's.
+  summary_.point_field_bytes = static_cast<std::size_t>(l.max_all(static_cast<double>(summary_.point_field_bytes)));
+  summary_.bond_data_bytes = static_cast<std::size_t>(l.max_all(static_cast<double>(summary_.bond_data_bytes)));
+  summary_.bond_state_bytes = static_cast<std::size_t>(l.max_all(static_cast<double>(summary_.bond_state_bytes)));
+}
+
+}  // namespace pdsim

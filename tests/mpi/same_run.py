@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Whether two pdsim run folders hold the same results (tests/mpi/).
+
+usage: same_run.py EXPECTED ACTUAL
+
+energy.csv, crack.csv and every probe's csv must match byte for byte; summary.json key for key
+except the timings, the rank count and its subdomain figures, and the memory
+(per rank); every frame the .pvd lists (a .vtu, or the .pvtu of a split run,
+read through VTK as ParaView reads it) must hold the same points and arrays,
+bit for bit.  Prints each difference; exit status 1 if any.
+"""
+import json
+import pathlib
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+SKIPPED = {"ranks", "subdomains", "memory", "bond_visits_per_second", "threads"}
+
+
+def summary(folder):
+    s = json.loads((folder / "summary.json").read_text())
+    return {k: v for k, v in s.items() if k not in SKIPPED and "seconds" not in k}
+
+
+def frames(folder):
+    pvd = next(folder.glob("*.pvd"), None)
+    if pvd is None:
+        return []
+    return [(d.get("timestep"), d.get("file")) for d in ET.parse(pvd).getroot().iter("DataSet")]
+
+
+def read_frame(path):
+    reader = vtk.vtkXMLPUnstructuredGridReader() if path.suffix == ".pvtu" else vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    grid = reader.GetOutput()
+    out = {"points": vtk_to_numpy(grid.GetPoints().GetData())}
+    pd = grid.GetPointData()
+    for i in range(pd.GetNumberOfArrays()):
+        out[pd.GetArrayName(i)] = vtk_to_numpy(pd.GetArray(i))
+    return out
+
+
+def main(expected, actual):
+    expected, actual = pathlib.Path(expected), pathlib.Path(actual)
+    problems = []
+    probes = sorted({p.relative_to(expected) for p in expected.glob("probes/*.csv")} |
+                    {p.relative_to(actual) for p in actual.glob("probes/*.csv")})
+    for name in ["energy.csv", "crack.csv"] + [str(p) for p in probes]:
+        a, b = expected / name, actual / name
+        if a.exists() != b.exists():
+            problems.append(f"{name}: present in one run only")
+        elif a.exists() and a.read_bytes() != b.read_bytes():
+            problems.append(f"{name}: differs")
+    want, got = summary(expected), summary(actual)
+    for key in sorted(set(want) | set(got)):
+        if want.get(key) != got.get(key):
+            problems.append(f"summary.json {key}: {want.get(key)!r} expected, {got.get(key)!r} found")
+    fw, fg = frames(expected), frames(actual)
+    if len(fw) != len(fg) or not fw:
+        problems.append(f"{len(fw)} frames expected, {len(fg)} found")
+    for (tw, w), (tg, g) in zip(fw, fg):
+        if tw != tg:
+            problems.append(f"frame {w}: time {tw} expected, {tg} found")
+        a, b = read_frame(expected / w), read_frame(actual / g)
+        if sorted(a) != sorted(b):
+            problems.append(f"frame {g}: arrays {sorted(a)} expected, {sorted(b)} found")
+            continue
+        for k in a:
+            if a[k].shape != b[k].shape or not np.array_equal(a[k], b[k]):
+                problems.append(f"frame {g}: {k} differs")
+    for p in problems:
+        print("same_run:", p)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(*sys.argv[1:]))

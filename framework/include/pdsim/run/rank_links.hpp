@@ -14,8 +14,7 @@ std::shared_ptr<const RankLinks> job_rank_links();
 // ends with the same exit code, silently.
 class PeerFailure : public std::runtime_error {
  public:
-  explicit PeerFailure(int exit_code)
-      : std::runtime_error("a failure on another rank"), exit_code_(exit_code) {}
+  explicit PeerFailure(int exit_code) : std::runtime_error("a failure on another rank"), exit_code_(exit_code) {}
   int exit_code() const { return exit_code_; }
 
  private:

@@ -228,8 +228,14 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
                                uxk + lin,
                                uyk + lin};
     prepare_offset(term, b.g);
+    // The stiffness is read only where it tells whether a bond exists
+    // (bond_on): a pass that reads no stiffness may hold none (a pieced
+    // segment expands only the channels a pass reads).
     const auto alive = [&](int i) __attribute__((always_inline)) {
-      return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
+      if constexpr (Bits || Deep)
+        return bond_on<Deep, Bits>(tag, on, 0.0, i);
+      else
+        return bond_on<Deep, Bits>(tag, on, b.c[Channel::Stiffness][i], i);
     };
     if constexpr (kTermBreaks<Term>) {
       if (damage) {

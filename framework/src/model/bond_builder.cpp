@@ -266,7 +266,6 @@ void ModelBuilder::assign_bond_classes(PointClasses& pc) const {
     for (std::size_t q = 0; q < values.size(); ++q) key[2 + q] = std::bit_cast<std::uint64_t>((*values[q])[c]);
     pc.bond_class[c] = classes.try_emplace(key, static_cast<int>(classes.size())).first->second;
   }
-  pc.class_count = static_cast<int>(classes.size());
 }
 
 namespace {

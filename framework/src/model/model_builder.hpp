@@ -26,7 +26,6 @@ class ModelBuilder {
     std::vector<int> table_of;                   // per cell: deep table, or -1 (shallow)
     std::vector<std::ptrdiff_t> representative;  // per deep table: one of its points
     std::vector<int> bond_class;                 // per cell: bond class (bond_system.hpp), -1 off the body
-    int class_count = 0;
   };
 
   void create_plugins();

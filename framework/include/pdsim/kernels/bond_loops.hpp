@@ -107,7 +107,7 @@ void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
   for (int o = 0; o < b.stencil.size(); ++o) {
     OffsetCoefs<false> c;
     // Without bond state the stiffness tells which bonds exist (bond_on).
-    piece = expand_pieces < Bits ? Reads : Reads | 1u > (b, piece, s.length, expanded, c);
+    piece = expand_pieces < Bits ? Reads : Reads | channel_bit(Channel::Stiffness) > (b, piece, s.length, expanded, c);
     offset_step<false, Bits>(b, s, alive, o, c, body, unpacked, over);
   }
 }

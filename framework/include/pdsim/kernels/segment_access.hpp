@@ -79,13 +79,13 @@ inline const BondPiece* expand_pieces(const BondSystem& b, const BondPiece* p, i
   for (int i = 0; i < length; ++p) {
     const double* v = pool + static_cast<std::size_t>(p->entry) * kChannelCount;
     const int end = p->end;
-    if constexpr (Reads & 1u) {
+    if constexpr (Reads & channel_bit(Channel::Stiffness)) {
       if (held[0]) fill(0, v[0], i, end);
     }
-    if constexpr (Reads & 2u) {
+    if constexpr (Reads & channel_bit(Channel::Dilatation)) {
       if (held[1]) fill(1, v[1], i, end);
     }
-    if constexpr (Reads & 4u) {
+    if constexpr (Reads & channel_bit(Channel::CriticalExtension)) {
       if (held[2]) fill(2, v[2], i, end);
     }
     i = end;

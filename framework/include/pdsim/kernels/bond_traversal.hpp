@@ -26,7 +26,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <type_traits>
 #include <utility>
 
@@ -115,12 +114,11 @@ inline constexpr bool kTermBreaks = [] {
 }();
 
 // How a force term's fused damage loop tells that a bond broke
-// (Term::kFlagsBreaks): true, a 0/1 byte per bond stored in the loop and
-// scanned after it; false (default), an any-broke reduction and a second
-// walk of the offset when it is set.  GCC vectorises the bond-based force
-// only in the first form (in the second it keeps a scalar loop, 3.5 times
-// slower), and the state-based force runs faster in the second (a byte per
-// bond makes it run 64 bonds per iteration and spill); docs/performance.md.
+// (Term::kFlagsBreaks): true, a 0/1 flag per bond, as wide as a double,
+// stored in the loop and scanned after it; false (default), an any-broke
+// reduction and a second walk of the offset when it is set.  GCC runs the
+// bond-based force scalar in the second form (3.5 times slower), and the
+// state-based force in s43 is 5 % faster in it; docs/performance.md.
 template <class Term>
 inline constexpr bool kTermFlagsBreaks = [] {
   if constexpr (requires { Term::kFlagsBreaks; })
@@ -182,19 +180,6 @@ template <std::size_t N>
   accumulate_each(acc, i, live, r, std::make_index_sequence<N>{});
 }
 
-// Whether any of n flags (0 or 1 bytes) is set, eight at a time.
-inline bool any_set(const unsigned char* flags, int n) {
-  std::uint64_t any = 0;
-  int i = 0;
-  for (; i + 8 <= n; i += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, flags + i, 8);
-    any |= word;
-  }
-  for (; i < n; ++i) any |= flags[i];
-  return any != 0;
-}
-
 // One stencil segment: per offset one unit-stride loop over the segment's
 // points, which the compiler vectorises.  A force term's damage test costs
 // one compare and an OR: breaking is rare, and only then a second loop finds
@@ -206,6 +191,9 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   constexpr std::size_t N = Term::kSums;
   alignas(64) double acc[N][kMaxSegmentLength] = {};
   alignas(64) double share[kMaxSegmentLength];
+  // A force term's break flags, as wide as a double: a flag byte per bond
+  // makes the loop run 64 bonds per iteration, and spill.
+  alignas(64) std::int64_t broke[kTermFlagsBreaks<Term> ? kMaxSegmentLength : 1];
   const bool own = kTermEndWeights<Term> && !Deep && !a.bonds.weights.empty();
   const bool damage = kTermBreaks<Term> && Bits && a.damage;
   const Stencil& st = a.bonds.stencil;
@@ -247,10 +235,14 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
             // The state is made twice and merged by the compiler: a named
             // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
             const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
-            over[i] = static_cast<unsigned char>(al & brk);
+            broke[i] = static_cast<std::int64_t>(al & brk);
             accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
           }
-          return any_set(over + first, last - first);
+          std::int64_t any = 0;
+          for (int i = first; i < last; ++i) any |= broke[i];
+          if (any == 0) return false;
+          for (int i = first; i < last; ++i) over[i] = static_cast<unsigned char>(broke[i]);
+          return true;
         } else {
           // An any-broke flag, and the rare offsets where a bond broke
           // walked again to record which.

@@ -145,6 +145,9 @@ if(PDSIM_MPI AND PDSIM_MPIEXEC)
         add_test(NAME Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess
                  COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np} \"${Python3_EXECUTABLE}\" \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
         list(APPEND pdsim_mpi_tests Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess)
+        add_test(NAME Mpi.DamageSplitOver${np}RanksGivesTheBitsOfOneProcess
+                 COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_damage_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np} \"${Python3_EXECUTABLE}\" \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
+        list(APPEND pdsim_mpi_tests Mpi.DamageSplitOver${np}RanksGivesTheBitsOfOneProcess)
       endforeach()
     else()
       message(STATUS "No vtk and numpy for ${Python3_EXECUTABLE}: the split-scene MPI tests are not registered")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Input errors under mpirun -np NP: reported once, with the text and the exit
 # code of one process: an invalid study, and `pdsim run` on several ranks of
-# a scene with damage (not supported there yet, docs/mpi.md).  `mpirun -np 1 pdsim run`
+# a scene with the neighbour_list kernel (not supported there yet,
+# docs/mpi.md).  `mpirun -np 1 pdsim run`
 # gives the energy.csv and crack.csv of a plain run, byte for byte.
 #   errors_test.sh PDSIM MPIRUN NP
 set -uo pipefail
@@ -38,8 +39,8 @@ while IFS= read -r line; do
   [ "$(grep -cxF -- "$line" ranks2.log)" -eq 1 ] || fail "not once on $np ranks: $line"
 done <serial2.log
 
-# A scene with damage on several ranks: an input error, once.
-on_ranks "$np" "$pdsim" run tiny.toml --out run >run.log 2>&1
+# The neighbour_list kernel on several ranks: an input error, once.
+on_ranks "$np" "$pdsim" run tiny.toml --out run --set lattice.kernel=neighbour_list >run.log 2>&1
 run_rc=$?
 cat run.log
 [ "$run_rc" -eq 2 ] || fail "pdsim run on $np ranks exited $run_rc, not 2"

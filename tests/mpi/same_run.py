@@ -3,7 +3,8 @@
 
 usage: same_run.py EXPECTED ACTUAL
 
-energy.csv, crack.csv and every probe's csv must match byte for byte; summary.json key for key
+energy.csv, crack.csv, crack_path.csv, damage.png and every probe's csv must
+match byte for byte (where either run wrote them); summary.json key for key
 except the timings, the rank count and its subdomain figures, and the memory
 (per rank); every frame the .pvd lists (a .vtu, or the .pvtu of a split run,
 read through VTK as ParaView reads it) must hold the same points and arrays,
@@ -50,7 +51,7 @@ def main(expected, actual):
     problems = []
     probes = sorted({p.relative_to(expected) for p in expected.glob("probes/*.csv")} |
                     {p.relative_to(actual) for p in actual.glob("probes/*.csv")})
-    for name in ["energy.csv", "crack.csv"] + [str(p) for p in probes]:
+    for name in ["energy.csv", "crack.csv", "crack_path.csv", "damage.png"] + [str(p) for p in probes]:
         a, b = expected / name, actual / name
         if a.exists() != b.exists():
             problems.append(f"{name}: present in one run only")

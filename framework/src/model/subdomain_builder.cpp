@@ -36,10 +36,6 @@ void ModelBuilder::refuse_what_ranks_cannot_split() const {
     // The seeds are kept or dropped by the points of the whole lattice.
     refuse(scene_.section("microstructure"), "type", "a microstructure", n);
   }
-  if (scene_.has("damage")) {
-    // The crack metrics follow connected cracks over the whole lattice.
-    refuse(scene_.section("damage"), "type", "damage (bond breaking and its crack metrics)", n);
-  }
   if (scene_.section("lattice").string("kernel") == "neighbour_list") {
     refuse(scene_.section("lattice"), "kernel", "the neighbour_list kernel", n);
   }

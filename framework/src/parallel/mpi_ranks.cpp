@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -86,6 +87,23 @@ std::int64_t sum_all(std::int64_t mine) {
   std::int64_t out = mine;
   check(MPI_Allreduce(&mine, &out, 1, MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
   return out;
+}
+
+std::vector<std::uint8_t> gather_to_root(const std::vector<std::uint8_t>& mine) {
+  if (!g_started) return mine;
+  std::vector<int> counts(static_cast<std::size_t>(g_count)), at(static_cast<std::size_t>(g_count), 0);
+  const int n = static_cast<int>(mine.size());
+  check(MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+  std::int64_t total = 0;
+  for (int r = 0; r < g_count; ++r) {
+    at[static_cast<std::size_t>(r)] = static_cast<int>(total);
+    total += counts[static_cast<std::size_t>(r)];
+  }
+  if (total > std::numeric_limits<int>::max()) throw std::runtime_error("MPI: gather_to_root of more than 2^31 bytes");
+  std::vector<std::uint8_t> all(g_rank == 0 ? static_cast<std::size_t>(total) : 0);
+  check(MPI_Gatherv(mine.data(), n, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0, MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  return all;
 }
 
 void exchange(int to, const std::vector<double>& send, int from, std::vector<double>& receive) {

@@ -33,6 +33,9 @@ double max_all(double mine) {
 std::int64_t sum_all(std::int64_t mine) {
   return mine;
 }
+std::vector<std::uint8_t> gather_to_root(const std::vector<std::uint8_t>& mine) {
+  return mine;
+}
 void exchange(int to, const std::vector<double>&, int from, std::vector<double>&) {
   if (to >= 0 || from >= 0) throw std::logic_error("ranks::exchange on a build without MPI");
 }

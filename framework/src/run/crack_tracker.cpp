@@ -38,14 +38,17 @@ std::size_t alive_bonds(const Model& m) {
 // damage index starts just under the threshold (about 0.39 at m = 3), and a
 // few bonds breaking near the free edge would otherwise count as an
 // initiation at the crack mouth instead of at its tip.
-CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(threshold) {
-  const Grid& g = m.grid;
+CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(threshold), lattice_(m) {
+  refresh(m);
+  alive_seen_ = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(alive_bonds(m))));
+  if (!lattice_.here()) return;
+  const Grid& g = lattice_.grid();
+  const std::vector<std::ptrdiff_t>& points = lattice_.points();
   const double reach = g.dx() * (1.0 + 1e-9);
   initial_zone_.assign(g.cells(), 0);
-  const auto phi = m.damage_index();
-  for (auto c : m.points) {
+  for (auto c : points) {
     const Vec2 p = g.position(c);
-    bool zone = phi[c] >= threshold_ || m.body.distance_to_cutouts(p) <= reach;
+    bool zone = cracked_[c] || m.body.distance_to_cutouts(p) <= reach;
     for (const auto& crack : m.body.cracks()) zone = zone || distance_to_segment(p, crack.from, crack.to) <= reach;
     if (zone) initial_zone_[c] = 1;
   }
@@ -53,7 +56,7 @@ CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(thresh
   // the damage of that point: a crack that starts there (at the corner of
   // a square notch, say) is connected to the notch from its first step.
   near_zone_.assign(g.cells(), 0);
-  for (auto c : m.points) {
+  for (auto c : points) {
     if (!initial_zone_[c]) continue;
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
@@ -69,7 +72,7 @@ CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(thresh
   // 1.5 dx of a root.  Cracks touching two anchors' roots have linked.
   anchor_.assign(g.cells(), -1);
   const std::size_t ncracks = m.body.cracks().size();
-  for (auto c : m.points) {
+  for (auto c : points) {
     const Vec2 p = g.position(c);
     for (std::size_t r = 0; r < origins_.size() && anchor_[c] < 0; ++r) {
       const bool at_feature =
@@ -79,29 +82,39 @@ CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(thresh
       if (at_feature || norm(p - origins_[r]) <= 1.5 * g.dx()) anchor_[c] = static_cast<int>(r);
     }
   }
-  alive_seen_ = alive_bonds(m);
 }
 
-void CrackTracker::find_initiation(const Model& m, const std::vector<double>& phi, double t) {
-  if (initiation_time_ >= 0) return;
-  const Grid& g = m.grid;
-  for (auto c : m.points) {
-    if (phi[c] >= threshold_ && !initial_zone_[c] && g.kind(c) == PointKind::Material) {
-      first_point_ = g.position(c);
-      initiation_time_ = t;
-      return;
+void CrackTracker::refresh(const Model& m) {
+  const auto phi = m.damage_index();
+  std::vector<unsigned char> mine(m.grid.cells(), 0);
+  for (auto c : m.points) mine[c] = phi[c] >= threshold_;
+  cracked_ = lattice_.per_cell(std::move(mine));
+}
+
+void CrackTracker::find_initiation(double t) {
+  if (initiated_) return;
+  if (lattice_.here()) {
+    const Grid& g = lattice_.grid();
+    for (auto c : lattice_.points()) {
+      if (cracked_[c] && !initial_zone_[c] && g.kind(c) == PointKind::Material) {
+        first_point_ = g.position(c);
+        initiation_time_ = t;
+        break;
+      }
     }
   }
+  initiated_ = lattice_.agree(initiation_time_ >= 0);
 }
 
 void CrackTracker::watch(const Model& m, double t) {
   if (t > last_time_) step_ = t - last_time_;
   last_time_ = t;
-  if (initiation_time_ >= 0) return;  // the samples follow the crack from here
-  const std::size_t alive = alive_bonds(m);
+  if (initiated_) return;  // the samples follow the crack from here
+  const auto alive = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(alive_bonds(m))));
   if (alive == alive_seen_) return;
   alive_seen_ = alive;
-  find_initiation(m, m.damage_index(), t);
+  refresh(m);
+  find_initiation(t);
 }
 
 // The points lengths are measured from: the roots, or without notch and
@@ -118,16 +131,17 @@ std::vector<Vec2> CrackTracker::measured_from() const {
 // notch) connect the set but are the notch, not the crack: counted, the
 // points of a pre-crack's mouth would add its length (0.4 mm in s43) from
 // the first step on.
-CrackTracker::Connected CrackTracker::connected_crack(const Model& m, const std::vector<double>& phi) const {
-  const Grid& g = m.grid;
+CrackTracker::Connected CrackTracker::connected_crack(const Model& m) const {
+  const Grid& g = lattice_.grid();
+  const std::vector<std::ptrdiff_t>& points = lattice_.points();
   const std::vector<Vec2> roots = measured_from();
   Connected out;
   out.cells.assign(g.cells(), 0);
   out.tip = {std::nan(""), std::nan("")};
   std::vector<unsigned char>& seen = out.cells;
   std::vector<std::ptrdiff_t> stack;
-  for (auto c : m.points) {
-    if (phi[c] < threshold_) continue;
+  for (auto c : points) {
+    if (!cracked_[c]) continue;
     bool seed = near_zone_[c];
     for (const auto& r : roots) seed = seed || norm(g.position(c) - r) <= 1.5 * g.dx();
     if (seed) {
@@ -136,8 +150,8 @@ CrackTracker::Connected CrackTracker::connected_crack(const Model& m, const std:
     }
   }
   if (stack.empty() && origins_.empty()) {
-    for (auto c : m.points) {
-      if (phi[c] >= threshold_ && norm(g.position(c) - first_point_) < 0.5 * g.dx()) {
+    for (auto c : points) {
+      if (cracked_[c] && norm(g.position(c) - first_point_) < 0.5 * g.dx()) {
         seen[c] = 1;
         stack.push_back(c);
       }
@@ -160,7 +174,7 @@ CrackTracker::Connected CrackTracker::connected_crack(const Model& m, const std:
     for (int dj = -1; dj <= 1; ++dj) {
       for (int di = -1; di <= 1; ++di) {
         const auto n = c + di + dj * g.stride();
-        if ((di || dj) && !seen[n] && g.exists(n) && phi[n] >= threshold_) {
+        if ((di || dj) && !seen[n] && g.exists(n) && cracked_[n]) {
           seen[n] = 1;
           stack.push_back(n);
         }
@@ -173,11 +187,9 @@ CrackTracker::Connected CrackTracker::connected_crack(const Model& m, const std:
 }
 
 // Link-up and separate pieces on this sample (crack_analysis.hpp).
-void CrackTracker::observe_pieces(const Model& m, const std::vector<double>& phi, double t) {
-  const Grid& g = m.grid;
-  std::vector<unsigned char> cracked(g.cells(), 0);
-  for (auto c : m.points) cracked[c] = phi[c] >= threshold_;
-  const CrackPieces pieces = crack_pieces(g, cracked);
+void CrackTracker::observe_pieces(double t) {
+  const Grid& g = lattice_.grid();
+  const CrackPieces pieces = crack_pieces(g, cracked_);
   const auto roots = roots_of_pieces(g, pieces, anchor_);
   if (link_time_ < 0 && cracks_linked(roots)) {
     link_time_ = t;
@@ -193,27 +205,42 @@ void CrackTracker::observe_pieces(const Model& m, const std::vector<double>& phi
 }
 
 void CrackTracker::observe(const Model& m, double t) {
-  const auto phi = m.damage_index();
-  find_initiation(m, phi, t);
+  refresh(m);
+  find_initiation(t);
+  if (!lattice_.here()) return;
   if (initiation_time_ < 0) {
     rows_.push_back({t, 0.0, std::nan(""), std::nan("")});
     return;
   }
-  const Connected crack = connected_crack(m, phi);
+  const Connected crack = connected_crack(m);
   if (crack.reached_boundary && boundary_time_ < 0) {
     boundary_time_ = t;
     boundary_length_ = crack.length;
   }
-  observe_pieces(m, phi, t);
+  observe_pieces(t);
   rows_.push_back({t, crack.length, crack.tip.x, crack.tip.y});
 }
 
-Centreline CrackTracker::centreline(const Model& m) const {
-  if (initiation_time_ < 0) return {};
-  return crack_centreline(m.grid, connected_crack(m, m.damage_index()).cells);
+Centreline CrackTracker::centreline(const Model& m) {
+  if (!initiated_) return {};
+  refresh(m);
+  if (!lattice_.here()) return {};
+  return crack_centreline(lattice_.grid(), connected_crack(m).cells);
 }
 
-void CrackTracker::fill(CrackSummary& s, const Model& m) const {
+void CrackTracker::fill(CrackSummary& s, const Model& m) {
+  // Each bond is seen from both ends, each end on the rank that owns it.
+  std::size_t broken = 0, inter = 0;
+  m.broken_bond_counts(broken, inter);
+  broken = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(broken)));
+  inter = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(inter)));
+  std::vector<int> gathered_grains;
+  if (initiated_) {
+    refresh(m);
+    if (m.subdomain.split() && !m.grain.empty()) gathered_grains = lattice_.per_cell(m.grain);
+  }
+  const std::vector<int>& grain = m.subdomain.split() ? gathered_grains : m.grain;
+  if (!lattice_.here()) return;
   s.initiated = initiation_time_ >= 0;
   s.initiation_time = initiation_time_;
   if (!rows_.empty()) {
@@ -245,21 +272,17 @@ void CrackTracker::fill(CrackSummary& s, const Model& m) const {
   s.link_up_time = link_time_;
   s.separate_pieces = separate_.count;
   if (s.initiated) {
-    const auto phi = m.damage_index();
-    const Connected crack = connected_crack(m, phi);
-    const Centreline line = crack_centreline(m.grid, crack.cells);
+    const Connected crack = connected_crack(m);
+    const Centreline line = crack_centreline(lattice_.grid(), crack.cells);
     const std::vector<Vec2> roots = measured_from();
     double ref = 0.0;
     for (const auto& r : roots) ref += line.rows_along_y ? r.x : r.y;
     s.path_deviation = centreline_deviation(line, ref / static_cast<double>(roots.size()));
-    std::vector<unsigned char> cracked(m.grid.cells(), 0);
-    for (auto c : m.points) cracked[c] = phi[c] >= threshold_;
-    const auto b = boundary_misorientation(m.grid, m.grain, m.orientation_deg, cracked, crack.cells, m.context.horizon);
+    const auto b =
+        boundary_misorientation(lattice_.grid(), grain, m.orientation_deg, cracked_, crack.cells, m.context.horizon);
     if (b.zone_faces) s.boundary_misorientation_zone = b.zone_mean;
     if (b.cracked_faces) s.boundary_misorientation_cracked = b.cracked_mean;
   }
-  std::size_t broken = 0, inter = 0;
-  m.broken_bond_counts(broken, inter);
   s.broken_bonds = broken / 2;  // each bond is seen from both ends
   s.intergranular_fraction = broken ? static_cast<double>(inter) / static_cast<double>(broken) : 0.0;
 }
@@ -297,6 +320,7 @@ void CrackTracker::load(std::istream& in) {
   get(in, n);
   rows_.resize(n);
   for (auto& r : rows_) get(in, r);
+  initiated_ = initiation_time_ >= 0;
 }
 
 }  // namespace pdsim

@@ -204,17 +204,21 @@ void OutputWriter::write_crack_path(const Centreline& line) const {
   write_file_atomic(dir_ / "crack_path.csv", os.str());
 }
 
-void OutputWriter::write_damage_picture(const Model& m, const std::string& title) const {
-  if (!output_.boolean("picture") || !m.bonds.has_bond_state) return;
-  const auto phi = m.damage_index();
+bool OutputWriter::draws_damage(const Model& m) const {
+  return output_.boolean("picture") && m.bonds.has_bond_state;
+}
+
+void OutputWriter::write_damage_picture(const GatheredLattice& lattice, const std::vector<double>& phi,
+                                        const std::string& title) const {
+  const Grid& g = lattice.grid();
   std::vector<std::ptrdiff_t> cells;
-  for (auto c : m.points) {
-    if (m.grid.kind(c) == PointKind::Material) cells.push_back(c);
+  for (auto c : lattice.points()) {
+    if (g.kind(c) == PointKind::Material) cells.push_back(c);
   }
   FieldPicture pic;
   pic.title = title;
   pic.label = "damage";
-  write_field_png(dir_ / "damage.png", m.grid, phi, cells, pic);
+  write_field_png(dir_ / "damage.png", g, phi, cells, pic);
 }
 
 }  // namespace pdsim

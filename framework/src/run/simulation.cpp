@@ -13,6 +13,7 @@
 #include "pdsim/plugin/registry.hpp"
 #include "pdsim/run/boundary_conditions.hpp"
 #include "pdsim/run/crack_tracker.hpp"
+#include "pdsim/run/gathered_lattice.hpp"
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/output_writer.hpp"
 #include "pdsim/run/progress.hpp"
@@ -208,14 +209,7 @@ int Simulation::run() {
     if (sig && model_->dynamic() && last_step > start_step_) write_checkpoint(last_step, summary_.time);
     output_->write_frame(*model_, last_step, summary_.time);
     output_->write_probes(*model_);
-    if (model_->dynamic() && root()) {
-      output_->write_energy(*model_, energy_rows_);
-      if (crack_) {
-        output_->write_crack(crack_->rows());
-        output_->write_crack_path(crack_->centreline(*model_));
-      }
-      output_->write_damage_picture(*model_, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
-    }
+    if (model_->dynamic()) write_dynamic_outputs();
   }
   summary_.wall_seconds = earlier_wall_seconds_ + seconds_since(t0);
   finish_summary();
@@ -223,6 +217,27 @@ int Simulation::run() {
   if (sig == SIGINT) return kExitSigint;
   if (sig == SIGTERM) return kExitSigterm;
   return unconverged ? kExitNotConverged : kExitOk;
+}
+
+// energy.csv, crack.csv, crack_path.csv and damage.png, by rank 0; the
+// centreline and the picture read the whole lattice, gathered there from
+// every rank.
+void Simulation::write_dynamic_outputs() {
+  const Centreline line = crack_ ? crack_->centreline(*model_) : Centreline{};
+  if (root()) {
+    output_->write_energy(*model_, energy_rows_);
+    if (crack_) {
+      output_->write_crack(crack_->rows());
+      output_->write_crack_path(line);
+    }
+  }
+  if (!output_->draws_damage(*model_)) return;
+  std::unique_ptr<GatheredLattice> own;
+  if (!crack_) own = std::make_unique<GatheredLattice>(*model_);
+  const GatheredLattice& whole = crack_ ? crack_->lattice() : *own;
+  const std::vector<double> phi = whole.per_cell(model_->damage_index());
+  if (root())
+    output_->write_damage_picture(whole, phi, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
 }
 
 bool Simulation::allow_unconverged() const {

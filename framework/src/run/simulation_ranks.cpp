@@ -20,8 +20,6 @@ void Simulation::refuse_what_ranks_cannot_write() const {
   const Params output = scene_.section("output");
   if (output.integer("checkpoint_every") > 0) output.fail("checkpoint_every", "a checkpoint" + ranks);
   if (options_.resume) throw InputError("pdsim run --resume" + ranks);
-  // Pictures are drawn over the whole lattice.
-  if (model_->bonds.has_bond_state && output.boolean("picture")) output.fail("picture", "the damage picture" + ranks);
 }
 
 void Simulation::on_root(const std::function<void()>& fn) {

@@ -147,6 +147,8 @@ class BbCubic final : public BondBasedMaterial {
         if (m.grid.exists(k + st.lin[o]) && is_type2(st.phi[o] - gamma, tol_)) ++count;
       }
     }
+    // On several ranks each counts the points it owns (docs/mpi.md).
+    if (m.subdomain.split()) count = static_cast<std::size_t>(m.links->sum_all(static_cast<std::int64_t>(count)));
     figures.push_back({"type2_bonds", static_cast<double>(count / 2)});
     std::size_t without = 0;
     for (auto n : type2_offsets_) without += n == 0;

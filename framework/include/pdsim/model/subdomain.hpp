@@ -21,6 +21,8 @@ struct RankLinks {
   std::function<std::vector<double>(const std::vector<double>&)> gather_all;  // rank order
   std::function<double(double)> max_all;
   std::function<std::int64_t(std::int64_t)> sum_all;
+  // Every rank's bytes in rank order on rank 0, empty on the others.
+  std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)> gather_to_root;
   // Sends to rank `to`, receives from rank `from` (-1: none).
   std::function<void(int to, const std::vector<double>& send, int from, std::vector<double>& receive)> exchange;
 };

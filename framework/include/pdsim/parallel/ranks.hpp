@@ -37,6 +37,11 @@ Message receive_any(int tag);
 std::vector<double> gather_all(const std::vector<double>& mine);
 double max_all(double mine);
 std::int64_t sum_all(std::int64_t mine);
+// Every rank's bytes, concatenated in rank order, on rank 0; empty on the
+// others.  For what rank 0 alone reads over the whole lattice (the crack
+// metrics, the damage picture); at most 2^31 - 1 bytes in all (MPI's int
+// counts).
+std::vector<std::uint8_t> gather_to_root(const std::vector<std::uint8_t>& mine);
 // Sends `send` to rank `to` and receives from rank `from` into `receive`
 // (sized by the caller); a rank of -1 sends or receives nothing.
 void exchange(int to, const std::vector<double>& send, int from, std::vector<double>& receive);

@@ -18,11 +18,16 @@
 //   boundaries in the process zone: crack_analysis.hpp.
 // Initiation is found on the step it happens (watch); the length, the
 // boundary and the link-up are sampled (observe, the rows of crack.csv).
+// On several ranks the metrics read the cracked flags of the whole lattice
+// on rank 0 (gathered_lattice.hpp): every rank calls every method, in the
+// same order; the rows, the centreline and the crack figures of fill are
+// rank 0's, and every rank knows whether the crack has initiated.
 #include <iosfwd>
 #include <vector>
 
 #include "pdsim/model/model.hpp"
 #include "pdsim/run/crack_analysis.hpp"
+#include "pdsim/run/gathered_lattice.hpp"
 #include "pdsim/run/run_summary.hpp"
 
 namespace pdsim {
@@ -40,17 +45,24 @@ class CrackTracker {
   // each step where a bond broke, so that initiation is found on its step
   // whatever the sampling interval.  Cheap on the other steps.
   void watch(const Model& model, double t);
-  void fill(CrackSummary& s, const Model& model) const;
+  void fill(CrackSummary& s, const Model& model);
   // The centreline of the connected crack in the model's damage field now.
-  Centreline centreline(const Model& model) const;
+  Centreline centreline(const Model& model);
   const std::vector<CrackRow>& rows() const { return rows_; }
   const std::vector<Vec2>& origins() const { return origins_; }
+  // The lattice the metrics read (the whole one, on rank 0).
+  const GatheredLattice& lattice() const { return lattice_; }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
 
  private:
   double threshold_;
+  GatheredLattice lattice_;
+  // Per cell of the lattice: the damage reaches the threshold, when last
+  // looked at (refresh).
+  std::vector<unsigned char> cracked_;
+  bool initiated_ = false;                   // known on every rank
   std::vector<unsigned char> initial_zone_;  // per cell
   std::vector<unsigned char> near_zone_;     // per cell: within 1.5 dx of the zone
   std::vector<Vec2> origins_;
@@ -66,7 +78,11 @@ class CrackTracker {
   double link_time_ = -1.0;                              // first sample with cracks from two roots joined
   double pre_link_time_ = -1.0, pre_link_length_ = 0.0;  // the sample before it
   SeparatePieces separate_{};                            // at the last sample
-  void find_initiation(const Model& model, const std::vector<double>& phi, double t);
+  // Reads the model's damage into cracked_ (collective).
+  void refresh(const Model& model);
+  // Looks for initiation in cracked_, and tells every rank whether the
+  // crack has initiated (collective).
+  void find_initiation(double t);
   // The connected crack of theory.md §14: per cell, 1 for a cracked point
   // connected to a root or to the initial zone; its length and tip.
   struct Connected {
@@ -75,9 +91,9 @@ class CrackTracker {
     Vec2 tip{};
     bool reached_boundary = false;
   };
-  Connected connected_crack(const Model& model, const std::vector<double>& phi) const;
+  Connected connected_crack(const Model& model) const;
   std::vector<Vec2> measured_from() const;
-  void observe_pieces(const Model& model, const std::vector<double>& phi, double t);
+  void observe_pieces(double t);
 };
 
 }  // namespace pdsim

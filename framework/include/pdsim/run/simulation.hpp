@@ -112,6 +112,8 @@ class Simulation final : public IntegratorHost {
   void write_checkpoint(long step, double t);
   bool load_checkpoint();
   void finish_summary();
+  // The end of a dynamic run: energy.csv, the crack's tables and damage.png.
+  void write_dynamic_outputs();
   void run_integrator();
   std::string plugin_names() const;
   bool allow_unconverged() const;  // solver.allow_unconverged

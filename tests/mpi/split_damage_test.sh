@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Damage in a scene split over NP ranks (docs/mpi.md "Damage over ranks"):
+# energy.csv, crack.csv, crack_path.csv, damage.png, summary.json (timings,
+# memory and the rank figures aside) and every frame bit for bit those of
+# one process, for
+#   - a bb_isotropic plate with a notch at its bottom edge, pulled until a
+#     crack runs up from the notch;
+#   - a plate with a pre-crack from its bottom edge, pulled until it grows.
+# Every crack must grow (crack.csv holds a non-zero length), so that the
+# metrics compared are those of a crack.  same_run.py compares.
+#   split_damage_test.sh PDSIM MPIRUN NP PYTHON3 SOURCE_DIR
+set -uo pipefail
+pdsim=$1 mpirun=$2 np=$3 python=$4 source_dir=$5
+here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck source=scratch.sh
+source "$here/scratch.sh" split-damage
+# tiny.toml at 40 x 20 points, pulled harder: bonds break within 200 steps.
+sed -e 's/spacing = 1.0e-3/spacing = 0.5e-3/' -e 's/traction = \[1.0e8, 0.0\]/traction = [4.0e8, 0.0]/' \
+  tiny.toml >plate.toml
+printf '\n[[body.cutout]]\nshape = "semicircle"\ncenter = [0.01, 0.0]\nsize = 2.0e-3\nopening = "+y"\n' >notch.txt
+printf '\n[[crack]]\nfrom = [0.01, 0.0]\nto = [0.01, 0.004]\n' >crack.txt
+sed -e '/^\[material\]/e cat notch.txt' plate.toml >notched.toml
+sed -e '/^\[material\]/e cat crack.txt' plate.toml >cracked.toml
+
+# The crack must have grown: some row of crack.csv with a length above 0.
+crack_grew() {
+  awk -F, 'NR > 1 && $2 > 0 { grew = 1 } END { exit !grew }' "one_$1/crack.csv" ||
+    fail "$1: no crack grew in one process; the test compares nothing"
+}
+check_one_run=crack_grew
+# shellcheck source=split_check.sh
+source "$here/split_check.sh"
+
+check notch notched.toml --set solver.steps=200 --set output.every=50
+check precracked cracked.toml --set solver.steps=200 --set output.every=50
+echo "PASS: damage on $np ranks"

@@ -3,6 +3,12 @@
 # energy.csv, crack.csv, crack_path.csv, damage.png, summary.json (timings,
 # memory and the rank figures aside) and every frame bit for bit those of
 # one process, for
+#   - a fracturing polycrystal: s43 coarsened, osb_cubic with a Voronoi
+#     microstructure, cracks from two edge pre-cracks growing across the
+#     rows, so across the band edges of the ranks, until they link up at
+#     the centre;
+#   - the same plate as a bb_cubic single crystal (its type2_bonds, counted
+#     over the points, summed over the ranks);
 #   - a bb_isotropic plate with a notch at its bottom edge, pulled until a
 #     crack runs up from the notch;
 #   - a plate with a pre-crack from its bottom edge, pulled until it grows.
@@ -14,6 +20,8 @@ pdsim=$1 mpirun=$2 np=$3 python=$4 source_dir=$5
 here=$(cd "$(dirname "$0")" && pwd)
 # shellcheck source=scratch.sh
 source "$here/scratch.sh" split-damage
+cp "$source_dir/share/scenes/paper/s43_fe_poly_dynamic.toml" s43.toml
+sed '/^\[microstructure\]/,/^$/d' s43.toml >crystal.toml
 # tiny.toml at 40 x 20 points, pulled harder: bonds break within 200 steps.
 sed -e 's/spacing = 1.0e-3/spacing = 0.5e-3/' -e 's/traction = \[1.0e8, 0.0\]/traction = [4.0e8, 0.0]/' \
   tiny.toml >plate.toml
@@ -31,6 +39,10 @@ check_one_run=crack_grew
 # shellcheck source=split_check.sh
 source "$here/split_check.sh"
 
+check polycrystal s43.toml --set lattice.spacing=1.25e-4 --set lattice.horizon_factor=3 --set solver.steps=900 \
+  --set solver.dt=4.0e-9 --set microstructure.grains=12 --set output.every=300
+check bb_cubic_crystal crystal.toml --set material.type=bb_cubic --set lattice.spacing=1.25e-4 \
+  --set lattice.horizon_factor=3 --set solver.steps=600 --set solver.dt=4.0e-9 --set output.every=300
 check notch notched.toml --set solver.steps=200 --set output.every=50
 check precracked cracked.toml --set solver.steps=200 --set output.every=50
 echo "PASS: damage on $np ranks"

@@ -158,21 +158,31 @@ void ModelBuilder::assign_grains() {
     in.bounds = m_->body.bounds();
     in.spacing = g.dx();
     in.horizon = m_->context.horizon;
+    if (m_->subdomain.split()) {
+      // The owned rows are one run of the row-major points.
+      const auto first = std::find_if(m_->points.begin(), m_->points.end(), [&](std::ptrdiff_t c) { return owned(c); });
+      const auto end = std::find_if(first, m_->points.end(), [&](std::ptrdiff_t c) { return !owned(c); });
+      in.owned_first = static_cast<std::size_t>(first - m_->points.begin());
+      in.owned_end = static_cast<std::size_t>(end - m_->points.begin());
+      in.sum_over_ranks = [this](const std::vector<double>& mine) { return sum_over_ranks(mine); };
+    }
     GrainMap map = microstructure_->generate(in);
     if (map.grain.size() != m_->points.size() || map.orientation_deg.empty()) {
       throw PluginError("microstructure plugin '" + scene_.section("microstructure").string("type") +
                         "' returned a grain map of the wrong size");
     }
     m_->grain.assign(g.cells(), 0);
-    std::vector<std::size_t> count(map.orientation_deg.size(), 0);
+    std::vector<double> mine(map.orientation_deg.size(), 0.0);  // material points per grain, owned ones
     for (std::size_t p = 0; p < m_->points.size(); ++p) {
       const int gr = map.grain[p];
       if (gr < 0 || static_cast<std::size_t>(gr) >= map.orientation_deg.size()) {
         throw PluginError("microstructure plugin returned grain " + std::to_string(gr) + " out of range");
       }
       m_->grain[m_->points[p]] = gr;
-      if (g.kind(m_->points[p]) == PointKind::Material) ++count[gr];
+      if (g.kind(m_->points[p]) == PointKind::Material && owned(m_->points[p])) mine[gr] += 1.0;
     }
+    std::vector<std::size_t> count;
+    for (double n : sum_over_ranks(mine)) count.push_back(static_cast<std::size_t>(n));
     m_->orientation_deg = std::move(map.orientation_deg);
     m_->grain_seeds = std::move(map.seeds);
     // theory.md §9: a grain should hold more points than a horizon (pi m^2).

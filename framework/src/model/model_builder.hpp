@@ -56,6 +56,8 @@ class ModelBuilder {
   void make_blocks();
   // Sums over the ranks (one process: the value itself).
   std::int64_t sum_over_ranks(std::int64_t mine) const;
+  // Per-rank counts added element by element (every rank's vector the same size).
+  std::vector<double> sum_over_ranks(const std::vector<double>& mine) const;
   bool owned(std::ptrdiff_t c) const;
 
   std::vector<std::ptrdiff_t> side_cells(Side side, int layers, bool fictitious) const;

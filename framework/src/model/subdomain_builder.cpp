@@ -22,6 +22,15 @@ std::int64_t ModelBuilder::sum_over_ranks(std::int64_t mine) const {
   return m_->subdomain.split() ? m_->links->sum_all(mine) : mine;
 }
 
+std::vector<double> ModelBuilder::sum_over_ranks(const std::vector<double>& mine) const {
+  if (!m_->subdomain.split()) return mine;
+  // Counts: exact in any order.
+  const std::vector<double> all = m_->links->gather_all(mine);  // [rank][k]
+  std::vector<double> total(mine.size(), 0.0);
+  for (std::size_t at = 0; at < all.size(); ++at) total[at % mine.size()] += all[at];
+  return total;
+}
+
 bool ModelBuilder::owned(std::ptrdiff_t c) const {
   const int j = m_->grid.j_of(c);
   return j >= m_->subdomain.first_local() && j < m_->subdomain.end_local();
@@ -32,10 +41,6 @@ bool ModelBuilder::owned(std::ptrdiff_t c) const {
 void ModelBuilder::refuse_what_ranks_cannot_split() const {
   if (!m_->links || m_->links->count == 1) return;
   const int n = m_->links->count;
-  if (scene_.has("microstructure")) {
-    // The seeds are kept or dropped by the points of the whole lattice.
-    refuse(scene_.section("microstructure"), "type", "a microstructure", n);
-  }
   if (scene_.section("lattice").string("kernel") == "neighbour_list") {
     refuse(scene_.section("lattice"), "kernel", "the neighbour_list kernel", n);
   }

@@ -37,6 +37,7 @@
 // C++ standard) and converted to doubles here (the standard distributions
 // are implementation-defined).  Everything is sequential, so the same scene
 // and seed give bitwise identical grain maps and orientations on every run.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -130,21 +131,28 @@ class VoronoiSobol final : public Microstructure {
 
   GrainMap generate(const MicrostructureInput& in) const override {
     // Body points: the input points inside the body's bounds (the
-    // fictitious layers lie outside them).
+    // fictitious layers lie outside them).  On several ranks each rank
+    // judges seeds by the body points it owns, and the ranks add their
+    // counts (MicrostructureInput::sum_over_ranks): every rank keeps the
+    // seeds one process keeps.
     std::vector<Vec2> body;
-    for (const Vec2& p : in.points) {
-      if (in.bounds.contains(p)) body.push_back(p);
+    for (std::size_t k = 0; k < in.owned_count(); ++k) {
+      if (in.bounds.contains(in.owned(k))) body.push_back(in.owned(k));
     }
-    if (body.size() < grains_) {
+    const auto body_points = static_cast<std::size_t>(in.summed({static_cast<double>(body.size())})[0]);
+    if (body_points < grains_) {
       throw InputError(
           grains_where_ + std::to_string(grains_) + " grains need at least as many body points, the " + "lattice has " +
-          std::to_string(body.size()) +
+          std::to_string(body_points) +
           "; use fewer grains or a finer lattice (theory.md §9 asks for more than pi m^2 points per grain)");
     }
     const NearestIndex body_index(body);
     const double half = 0.5 * in.spacing * (1.0 + 1e-9);
+    // A seed in the cell of one rank's body point is in the body: the
+    // nearest body point of the whole lattice is that one.
     auto in_body = [&](Vec2 s) {
       if (!(in.spacing > 0.0)) return in.bounds.contains(s);
+      if (body.empty()) return false;
       double d2 = 0.0;
       const Vec2 q = body[body_index.nearest(s, d2)];
       return std::abs(s.x - q.x) <= half && std::abs(s.y - q.y) <= half;
@@ -157,12 +165,28 @@ class VoronoiSobol final : public Microstructure {
     const std::size_t max_candidates = 64 * grains_ + 4096;
     constexpr int kMaxRounds = 200;
     std::size_t candidates = 0;
+    // Candidates are judged in batches, one sum over ranks a batch; they
+    // are taken in the sequence's order, as if judged one at a time.
+    std::vector<Vec2> drawn;
+    std::vector<double> inside;  // per drawn candidate: the ranks that hold its cell
+    std::size_t next = 0;        // the first drawn candidate not taken
     auto next_seed = [&]() {
       while (candidates < max_candidates) {
+        if (next == drawn.size()) {
+          const std::size_t n = std::min(std::max<std::size_t>(grains_, 64), max_candidates - candidates);
+          drawn.clear();
+          std::vector<double> mine;
+          for (std::size_t k = 0; k < n; ++k) {
+            const Vec2 u = sobol.next();
+            drawn.push_back({lo.x + u.x * size.x, lo.y + u.y * size.y});
+            mine.push_back(in_body(drawn.back()) ? 1.0 : 0.0);
+          }
+          inside = in.summed(std::move(mine));
+          next = 0;
+        }
         ++candidates;
-        const Vec2 u = sobol.next();
-        const Vec2 s{lo.x + u.x * size.x, lo.y + u.y * size.y};
-        if (in_body(s)) return s;
+        const std::size_t k = next++;
+        if (inside[k] > 0.0) return drawn[k];
       }
       throw InputError(grains_where_ + "could not place " + std::to_string(grains_) + " grain seeds inside the body " +
                        "within " + std::to_string(max_candidates) + " Sobol points; the body fills too little of " +
@@ -175,22 +199,23 @@ class VoronoiSobol final : public Microstructure {
     // Drop seeds that own no body point, refill from the sequence, repeat.
     for (int round = 0;; ++round) {
       const NearestIndex seed_index(seeds);
-      std::vector<std::size_t> owned(seeds.size(), 0);
+      std::vector<double> mine(seeds.size(), 0.0);
       for (const Vec2& p : body) {
         double d2 = 0.0;
-        ++owned[seed_index.nearest(p, d2)];
+        mine[seed_index.nearest(p, d2)] += 1.0;
       }
+      const std::vector<double> owned = in.summed(std::move(mine));
       std::vector<Vec2> kept;
       kept.reserve(grains_);
       for (std::size_t s = 0; s < seeds.size(); ++s) {
-        if (owned[s] > 0) kept.push_back(seeds[s]);
+        if (owned[s] > 0.0) kept.push_back(seeds[s]);
       }
       if (kept.size() == grains_) break;
       if (round + 1 == kMaxRounds) {
         throw InputError(grains_where_ + "after " + std::to_string(kMaxRounds) + " rounds, " +
                          std::to_string(grains_ - kept.size()) + " of " + std::to_string(grains_) +
                          " grains still hold no lattice point; the lattice is too coarse for this many grains (" +
-                         format_sig(static_cast<double>(body.size()) / static_cast<double>(grains_), 3) +
+                         format_sig(static_cast<double>(body_points) / static_cast<double>(grains_), 3) +
                          " points per grain; theory.md §9 asks for more than pi m^2)");
       }
       seeds = std::move(kept);

@@ -6,7 +6,8 @@ usage: same_run.py EXPECTED ACTUAL
 energy.csv, crack.csv, crack_path.csv, damage.png and every probe's csv must
 match byte for byte (where either run wrote them); summary.json key for key
 except the timings, the rank count and its subdomain figures, and the memory
-(per rank); every frame the .pvd lists (a .vtu, or the .pvtu of a split run,
+(per rank), and bond_visits_per_second of ACTUAL over the whole lattice's
+bonds; every frame the .pvd lists (a .vtu, or the .pvtu of a split run,
 read through VTK as ParaView reads it) must hold the same points and arrays,
 bit for bit.  Prints each difference; exit status 1 if any.
 """
@@ -61,6 +62,12 @@ def main(expected, actual):
     for key in sorted(set(want) | set(got)):
         if want.get(key) != got.get(key):
             problems.append(f"summary.json {key}: {want.get(key)!r} expected, {got.get(key)!r} found")
+    # The visits figure counts the whole lattice's bonds, on any rank count.
+    raw = json.loads((actual / "summary.json").read_text())
+    if raw.get("force_seconds", 0) > 0:
+        bonds = raw["bond_visits_per_second"] * raw["force_seconds"] / raw["force_evaluations"]
+        if abs(bonds - raw["bonds"]) > 1e-9 * raw["bonds"]:
+            problems.append(f"summary.json bond_visits_per_second: counts {bonds:.6g} bonds, not {raw['bonds']}")
     fw, fg = frames(expected), frames(actual)
     if len(fw) != len(fg) or not fw:
         problems.append(f"{len(fw)} frames expected, {len(fg)} found")

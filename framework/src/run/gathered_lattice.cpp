@@ -12,7 +12,8 @@ GatheredLattice::GatheredLattice(const Model& m) : model_(&m) {
   // owned rows tile the lattice, in rank order.
   const Grid& g = m.grid;
   std::vector<std::uint8_t> kinds;
-  kinds.reserve(static_cast<std::size_t>(m.subdomain.end_row - m.subdomain.first_row) * static_cast<std::size_t>(g.nx()));
+  kinds.reserve(static_cast<std::size_t>(m.subdomain.end_row - m.subdomain.first_row) *
+                static_cast<std::size_t>(g.nx()));
   for (int j = m.subdomain.first_local(); j < m.subdomain.end_local(); ++j) {
     for (int i = 0; i < g.nx(); ++i) kinds.push_back(static_cast<std::uint8_t>(g.kind(g.index(i, j))));
   }

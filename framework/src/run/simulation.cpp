@@ -251,7 +251,9 @@ void Simulation::finish_summary() {
   const bool nonlinear = m.force_evaluations() > 0 && m.force_seconds() > 0;
   summary_.force_evaluations = nonlinear ? m.force_evaluations() : m.linear_evaluations();
   summary_.force_seconds = nonlinear ? m.force_seconds() : m.linear_seconds();
-  summary_.bond_visits_per_second = summary_.force_seconds > 0 ? static_cast<double>(m.bonds.bond_count) *
+  // The whole lattice's bonds (summed over the ranks of a split run) over
+  // this rank's seconds in the force.
+  summary_.bond_visits_per_second = summary_.force_seconds > 0 ? static_cast<double>(summary_.bonds) *
                                                                      summary_.force_evaluations / summary_.force_seconds
                                                                : 0.0;
   summary_.linear_evaluations = m.linear_evaluations();

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "pdsim/compare/compare_run.hpp"
 #include "pdsim/core/errors.hpp"
+#include "pdsim/parallel/ranks.hpp"
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/scene/scene.hpp"
 #include "pdsim/util/format.hpp"
@@ -16,7 +17,6 @@ namespace pdsim::cli {
 
 int command_compare(const Registry& registry, const Options& o) {
   install_interrupt_handlers();
-  require_one_rank(o.command);
   if (o.args.size() != 1) throw InputError("pdsim compare: expected one scene file (see pdsim --help)");
   std::vector<std::string> overrides = o.overrides;
   if (o.linear) overrides.push_back("solver.type=cg_static");
@@ -28,6 +28,7 @@ int command_compare(const Registry& registry, const Options& o) {
   ro.threads = o.threads;
   ro.quiet = o.quiet;
   ro.overwrite = o.overwrite;
+  ro.split_over_ranks = ranks::count() > 1;
   const CompareOutcome c = run_comparison(scene, registry, ro);
   for (const auto& w : c.warnings) std::cerr << "pdsim: warning: " << w << "\n";
   if (c.exit_code == kExitNotConverged) {

@@ -22,8 +22,8 @@ namespace {
 
 using namespace pdsim;
 
-// A scene split over the ranks (pdsim run on several ranks): they all wait
-// on each other at every step.
+// A scene split over the ranks (pdsim run or compare on several ranks):
+// they all wait on each other at every step.
 bool g_split_run = false;
 
 void load_plugins(Registry& registry, const cli::Options& o) {
@@ -102,7 +102,10 @@ int dispatch(const cli::Options& o, Registry& registry, const std::vector<std::s
   load_plugins(registry, o);
   if (o.command == "plugins") return cli::command_plugins(registry, o);
   if (o.command == "check") return command_check(registry, o);
-  if (o.command == "compare") return cli::command_compare(registry, o);
+  if (o.command == "compare") {
+    g_split_run = ranks::count() > 1;
+    return cli::command_compare(registry, o);
+  }
   if (o.command == "study") return cli::command_study(registry, o, argv);
   return command_run(registry, o);
 }

@@ -1,5 +1,8 @@
 #include "pdsim/run/rank_links.hpp"
 
+#include <exception>
+
+#include "pdsim/core/errors.hpp"
 #include "pdsim/parallel/ranks.hpp"
 
 namespace pdsim {
@@ -15,6 +18,32 @@ std::shared_ptr<const RankLinks> job_rank_links() {
   l->gather_to_root = ranks::gather_to_root;
   l->exchange = ranks::exchange;
   return l;
+}
+
+void run_on_root(const RankLinks* links, const std::function<void()>& fn) {
+  if (!links) {
+    fn();
+    return;
+  }
+  std::int64_t code = 0;
+  std::exception_ptr error;
+  if (links->rank == 0) {
+    try {
+      fn();
+    } catch (const InputError&) {
+      code = kExitInvalidInput;
+      error = std::current_exception();
+    } catch (const NumericalError&) {
+      code = kExitNumerical;
+      error = std::current_exception();
+    } catch (...) {
+      code = kExitFailure;
+      error = std::current_exception();
+    }
+  }
+  const std::int64_t agreed = links->sum_all(code);
+  if (error) std::rethrow_exception(error);
+  if (agreed != 0) throw PeerFailure(static_cast<int>(agreed));
 }
 
 }  // namespace pdsim

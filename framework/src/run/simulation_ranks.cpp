@@ -23,26 +23,7 @@ void Simulation::refuse_what_ranks_cannot_write() const {
 }
 
 void Simulation::on_root(const std::function<void()>& fn) {
-  if (!links_) {
-    fn();
-    return;
-  }
-  std::int64_t code = 0;
-  std::exception_ptr error;
-  if (links_->rank == 0) {
-    try {
-      fn();
-    } catch (const InputError&) {
-      code = kExitInvalidInput;
-      error = std::current_exception();
-    } catch (...) {
-      code = kExitFailure;
-      error = std::current_exception();
-    }
-  }
-  const std::int64_t agreed = links_->sum_all(code);
-  if (error) std::rethrow_exception(error);
-  if (agreed != 0) throw PeerFailure(static_cast<int>(agreed));
+  run_on_root(links_.get(), fn);
 }
 
 bool Simulation::any_rank_stopping() {

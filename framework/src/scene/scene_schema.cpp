@@ -130,7 +130,8 @@ Schema build_scene_schema() {
       .with_default(std::string("auto"))
       .with_doc(
           "stencil: coefficients of the bonds near surfaces and grain boundaries, from pieces of a "
-          "per-class table or per-bond arrays (auto: per run of points, the smaller)");
+          "per-class table or per-bond arrays (auto: per row segment, pieces where they average 16 points or more, "
+          "which is faster there; pieces take the least memory)");
   root.table("lattice", std::move(lattice)).make_required().with_doc("discretisation");
 
   Schema body = shape_variants_schema(false);

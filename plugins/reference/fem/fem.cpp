@@ -153,6 +153,8 @@ class FemReference final : public ReferenceSolver {
     const int order = static_cast<int>(p.integer("order"));
     type_ = order == 1 ? ElementType::Q4 : p.string("quadratic") == "q9" ? ElementType::Q9 : ElementType::Q8;
     simplicial_ = p.string("solver") == "simplicial";
+    max_dofs_ = static_cast<std::size_t>(p.integer("max_dofs"));
+    params_ = p;
   }
 
   ReferenceSolution solve(const Model& m) const override {
@@ -169,6 +171,12 @@ class FemReference final : public ReferenceSolver {
     const Element& el = mesh.element();
     const int ne = el.nodes();
     const std::size_t nodes = mesh.node_count(), dofs = 2 * nodes;
+    if (dofs > max_dofs_) {
+      params_.fail("max_dofs", "the mesh has " + std::to_string(dofs) + " dofs (" + std::to_string(nodes) +
+                                   " nodes), more than max_dofs = " + std::to_string(max_dofs_) +
+                                   "; the direct solver needs about 1.4 kB per dof: coarsen the lattice, lower refine "
+                                   "or order, or raise max_dofs");
+    }
     const double h = mesh.element_size(), thickness = m.context.thickness;
 
     // --- prescribed (zero) displacements
@@ -337,6 +345,8 @@ class FemReference final : public ReferenceSolver {
   ElementType type_ = ElementType::Q8;
   int refine_ = 1;
   bool simplicial_ = false;
+  std::size_t max_dofs_ = 0;
+  Params params_;  // for the error that names max_dofs
 };
 
 void register_plugins(Registrar& r) {
@@ -363,6 +373,13 @@ void register_plugins(Registrar& r) {
       .with_default(std::string("multifrontal"))
       .with_doc(
           "linear solver: dense-front Cholesky on a nested dissection of the mesh, or Eigen's SimplicialLDLT (slower)");
+  d.schema.integer("max_dofs")
+      .at_least(1)
+      .with_default(std::int64_t{8000000})
+      .with_doc(
+          "the largest system solved (2 per mesh node): a larger mesh is an input error rather than a run out of "
+          "memory (the multifrontal solver took 1.4 kB per dof at 1.9 M dofs, so the default needs about 12 GB; on "
+          "several ranks it runs on rank 0 alone)");
   d.create = [](const PluginArgs& a) { return std::make_unique<FemReference>(a); };
   r.add(std::move(d));
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The ranks of this MPI job as the core's RankLinks (pdsim/model/subdomain.hpp),
 // for a scene split over them; null on one rank.
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -20,5 +21,10 @@ class PeerFailure : public std::runtime_error {
  private:
   int exit_code_;
 };
+
+// Runs fn on rank 0 alone (every process when links is null), then every
+// rank learns whether it failed: rank 0 rethrows its exception, the others
+// throw PeerFailure with its exit code.  Collective.
+void run_on_root(const RankLinks* links, const std::function<void()>& fn);
 
 }  // namespace pdsim

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Input errors under mpirun -np NP: reported once, with the text and the exit
-# code of one process: an invalid study, and `pdsim run` on several ranks of
-# a scene with the neighbour_list kernel (not supported there yet,
-# docs/mpi.md).  `mpirun -np 1 pdsim run`
+# code of one process: an invalid study, and `pdsim run` on more ranks than
+# a lattice has rows for (docs/mpi.md "Subdomains").  `mpirun -np 1 pdsim run`
 # gives the energy.csv and crack.csv of a plain run, byte for byte.
 #   errors_test.sh PDSIM MPIRUN NP
 set -uo pipefail
@@ -39,12 +38,13 @@ while IFS= read -r line; do
   [ "$(grep -cxF -- "$line" ranks2.log)" -eq 1 ] || fail "not once on $np ranks: $line"
 done <serial2.log
 
-# The neighbour_list kernel on several ranks: an input error, once.
-on_ranks "$np" "$pdsim" run tiny.toml --out run --set lattice.kernel=neighbour_list >run.log 2>&1
+# A lattice of 4 rows on several ranks (each needs a horizon of rows, in
+# 4-row blocks): an input error at the key, once.
+on_ranks "$np" "$pdsim" run tiny.toml --out run --set lattice.spacing=2.5e-3 >run.log 2>&1
 run_rc=$?
 cat run.log
 [ "$run_rc" -eq 2 ] || fail "pdsim run on $np ranks exited $run_rc, not 2"
-[ "$(grep -c 'not supported on several ranks yet' run.log)" -eq 1 ] || fail "not one message"
+[ "$(grep -c "key 'lattice.spacing': the lattice has 4 rows, too few for $np ranks" run.log)" -eq 1 ] || fail "not one message"
 [ ! -e run/summary.json ] || fail "pdsim run on $np ranks wrote summary.json"
 
 # One rank: the plain run.

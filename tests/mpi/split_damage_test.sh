@@ -11,7 +11,8 @@
 #     over the points, summed over the ranks);
 #   - a bb_isotropic plate with a notch at its bottom edge, pulled until a
 #     crack runs up from the notch;
-#   - a plate with a pre-crack from its bottom edge, pulled until it grows.
+#   - a plate with a pre-crack from its bottom edge, pulled until it grows;
+#   - the notched plate with the neighbour_list kernel.
 # Every crack must grow (crack.csv holds a non-zero length), so that the
 # metrics compared are those of a crack.  same_run.py compares.
 #   split_damage_test.sh PDSIM MPIRUN NP PYTHON3 SOURCE_DIR
@@ -45,4 +46,5 @@ check bb_cubic_crystal crystal.toml --set material.type=bb_cubic --set lattice.s
   --set lattice.horizon_factor=3 --set solver.steps=600 --set solver.dt=4.0e-9 --set output.every=300
 check notch notched.toml --set solver.steps=200 --set output.every=50
 check precracked cracked.toml --set solver.steps=200 --set output.every=50
+check notch_neighbour_list notched.toml --set lattice.kernel=neighbour_list --set solver.steps=200 --set output.every=50
 echo "PASS: damage on $np ranks"

@@ -4,8 +4,8 @@
 # (the .pvtu of the pieces, read through VTK) bit for bit those of one
 # process, for velocity_verlet with bond-based and state-based materials (the
 # moment and the energy surface corrections), a pre-cracked plate, and the
-# static solvers cg_static and adr on s41 (with its probes); the pre-cracked
-# plate's damage.png too.  same_run.py compares.
+# static solvers cg_static and adr on s41 (with its probes), and the
+# neighbour_list kernel; the pre-cracked plate's damage.png too.  same_run.py compares.
 #   split_test.sh PDSIM MPIRUN NP PYTHON3 SOURCE_DIR
 set -uo pipefail
 pdsim=$1 mpirun=$2 np=$3 python=$4 source_dir=$5
@@ -26,6 +26,7 @@ check bb_moment plate.toml --set solver.steps=40
 check osb_energy plate.toml --set material.type=osb_isotropic --set material.poisson_ratio=0.3 --set corrections.surface=energy --set solver.steps=40
 check osb_moment plate.toml --set material.type=osb_isotropic --set material.poisson_ratio=0.3 --set solver.steps=40
 check precracked cracked.toml --set solver.steps=40
+check neighbour_list plate.toml --set lattice.kernel=neighbour_list --set material.type=osb_isotropic --set material.poisson_ratio=0.3 --set solver.steps=40
 check cg_static s41.toml --set solver.type=cg_static --set lattice.spacing=2.0e-7
 check adr s41.toml --set lattice.spacing=2.5e-7 --set solver.max_iterations=300 --set solver.allow_unconverged=true
 echo "PASS: one scene on $np ranks"

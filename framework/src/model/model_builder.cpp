@@ -25,7 +25,6 @@ std::unique_ptr<Model> ModelBuilder::build() {
   m_->body = Body::from_scene(scene_.root());
   m_->links = ranks_;
   create_plugins();
-  refuse_what_ranks_cannot_split();
   build_lattice();
   m_->hidden_bonds = find_hidden_bonds(m_->body, m_->grid, m_->bonds.stencil, m_->points);
   assign_grains();
@@ -38,8 +37,9 @@ std::unique_ptr<Model> ModelBuilder::build() {
                                         ? scene_.section("microstructure").real("grain_boundary_coefficient")
                                         : 1.0);
   build_bonds();
-  if (m_->bonds.use_neighbour_list) build_neighbour_list();
   if (m_->subdomain.split()) keep_owned_rows();
+  // After the ghost rows are dropped: a rank lists its own points' bonds.
+  if (m_->bonds.use_neighbour_list) build_neighbour_list();
   allocate_fields();
   make_blocks();
   m_->material->report(*m_, m_->warnings, m_->figures);

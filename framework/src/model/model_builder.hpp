@@ -29,7 +29,6 @@ class ModelBuilder {
   };
 
   void create_plugins();
-  void refuse_what_ranks_cannot_split() const;
   Subdomain split_rows(int nx, int ny, int radius, Vec2 origin, double dx) const;
   void build_lattice();
   void assign_grains();

@@ -1,22 +1,12 @@
 // The set-up of a subdomain (pdsim/model/subdomain.hpp, docs/mpi.md
-// "Subdomains"): which rows this rank owns, what it cannot split yet, and
-// what it keeps of the ghost rows once the bonds are built.
+// "Subdomains"): which rows this rank owns, the sums over the ranks of its
+// set-up, and what it keeps of the ghost rows once the bonds are built.
 #include <algorithm>
 
 #include "model_builder.hpp"
 #include "pdsim/core/errors.hpp"
 
 namespace pdsim {
-
-namespace {
-
-// What a split lattice does not do yet, and the key that asks for it.
-void refuse(const Params& section, const std::string& key, const std::string& what, int ranks) {
-  section.fail(key, what + " is not supported on several ranks yet (this run has " + std::to_string(ranks) +
-                        "); run the scene as one process (docs/mpi.md)");
-}
-
-}  // namespace
 
 std::int64_t ModelBuilder::sum_over_ranks(std::int64_t mine) const {
   return m_->subdomain.split() ? m_->links->sum_all(mine) : mine;
@@ -34,16 +24,6 @@ std::vector<double> ModelBuilder::sum_over_ranks(const std::vector<double>& mine
 bool ModelBuilder::owned(std::ptrdiff_t c) const {
   const int j = m_->grid.j_of(c);
   return j >= m_->subdomain.first_local() && j < m_->subdomain.end_local();
-}
-
-// Every rank reads the same scene, so each refuses it alike and rank 0
-// alone prints the message.
-void ModelBuilder::refuse_what_ranks_cannot_split() const {
-  if (!m_->links || m_->links->count == 1) return;
-  const int n = m_->links->count;
-  if (scene_.section("lattice").string("kernel") == "neighbour_list") {
-    refuse(scene_.section("lattice"), "kernel", "the neighbour_list kernel", n);
-  }
 }
 
 // Bands of whole rows, cut at global-sum block edges and balanced by the

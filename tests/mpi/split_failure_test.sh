@@ -2,7 +2,8 @@
 # A numerical failure in a scene split over NP ranks (docs/mpi.md
 # "Subdomains"): a dt far above the stable step blows the plate up; every
 # rank ends, without a hang, with exit 3 and one message naming the step
-# that one process names.
+# that one process names, and rank 0 writes the summary.json of a failed
+# run with the error one process records.
 #   split_failure_test.sh PDSIM MPIRUN NP
 set -uo pipefail
 pdsim=$1 mpirun=$2 np=$3
@@ -24,4 +25,8 @@ step=$(grep -o 'numerical failure at step [0-9]*' one.log | head -1)
 [ -n "$step" ] || fail "one process named no step"
 [ "$(grep -c 'numerical failure at step' ranks.log)" -eq 1 ] || fail "not one message on $np ranks"
 grep -q "$step " ranks.log || fail "$np ranks did not fail at the step of one process ($step)"
+[ -f ranks/summary.json ] || fail "no summary.json on $np ranks"
+grep -q '"status": "failed"' ranks/summary.json || fail "the summary on $np ranks does not say failed"
+[ "$(grep '"error"' ranks/summary.json)" = "$(grep '"error"' one/summary.json)" ] ||
+  fail "the summary's error on $np ranks is not one process's"
 echo "PASS: a numerical failure on $np ranks"

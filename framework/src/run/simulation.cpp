@@ -170,10 +170,13 @@ int Simulation::run() {
     if (model_->dynamic()) summary_.steps_completed = current_step_;
     summary_.wall_seconds = earlier_wall_seconds_ + seconds_since(t0);
     if (progress_) progress_->finish();
-    // On several ranks only the failing one gets here, and ends the job.
-    if (links_) return;
+    // On several ranks every rank gets here after a numerical failure they
+    // agreed on, and rank 0 writes the summary; after any other failure only
+    // the failing rank does, and ends the job.
+    if (links_ && !agreed_failure_) return;
     finish_summary();
-    if (!options_.write_outputs) return;
+    if (!options_.write_outputs || !root()) return;
+    if (links_) summary_.error = agreed_failure_message_;
     try {
       write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
     } catch (const OutputError&) {
@@ -192,6 +195,9 @@ int Simulation::run() {
     throw;
   } catch (const PluginFailure& e) {
     record_failure(e.what());
+    throw;
+  } catch (const PeerFailure&) {
+    if (agreed_failure_) record_failure("");
     throw;
   }
   // A stop asked of this run alone ends it as SIGINT would.

@@ -49,7 +49,22 @@ void Simulation::check_finite_on_every_rank(long step, double t) const {
   const double none = -static_cast<double>(links_->count);
   const double first = -links_->max_all(error ? -static_cast<double>(links_->rank) : none);
   if (first == -none) return;
-  if (static_cast<int>(first) == links_->rank) std::rethrow_exception(error);
+  // Every rank ends here: rank 0 learns the failing rank's message, so that
+  // the summary says what one process's says.
+  const bool failing = static_cast<int>(first) == links_->rank;
+  std::string message;
+  if (failing) {
+    try {
+      std::rethrow_exception(error);
+    } catch (const NumericalError& e) {
+      message = e.what();
+    }
+  }
+  const std::vector<std::uint8_t> text =
+      links_->gather_to_root(std::vector<std::uint8_t>(message.begin(), message.end()));
+  agreed_failure_ = true;
+  agreed_failure_message_.assign(text.begin(), text.end());
+  if (failing) std::rethrow_exception(error);
   throw PeerFailure(kExitNumerical);
 }
 

@@ -124,6 +124,11 @@ class Simulation final : public IntegratorHost {
   Params solver_;
   std::shared_ptr<const RankLinks> links_;  // null on one process
   long long point_offset_ = 0;              // owned points on the ranks before this one
+  // A numerical failure every rank agreed on, and on rank 0 the failing
+  // rank's message, for the summary: set by check_finite_on_every_rank,
+  // const as IntegratorHost::check_finite is.
+  mutable bool agreed_failure_ = false;
+  mutable std::string agreed_failure_message_;
   std::unique_ptr<Model> model_;
   std::unique_ptr<BoundaryConditions> boundaries_;
   std::shared_ptr<Integrator> integrator_;

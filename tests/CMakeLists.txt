@@ -161,5 +161,10 @@ if(PDSIM_MPI AND PDSIM_MPIEXEC)
   add_test(NAME Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3
            COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_failure_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" 3")
   list(APPEND pdsim_mpi_tests Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3)
+  foreach(np 2 3)
+    add_test(NAME Mpi.SigtermStopsSplitRanksTogetherWithWholeOutputs${np}
+             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_signal_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
+    list(APPEND pdsim_mpi_tests Mpi.SigtermStopsSplitRanksTogetherWithWholeOutputs${np})
+  endforeach()
   set_tests_properties(${pdsim_mpi_tests} PROPERTIES ENVIRONMENT "${pdsim_mpi_env}" TIMEOUT 120 LABELS mpi)
 endif()

@@ -20,17 +20,7 @@ for _ in $(seq 600); do
   sleep 0.05
 done
 grep -q 'case 2/3 ' ranks.log || fail "case 2 never started: $(cat ranks.log)"
-victim=""
-for p in $(pgrep -f "study kill.toml --out ranks"); do
-  if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1'; then victim=$p; fi
-done
-[ -n "$victim" ] || fail "no rank 1 to kill"
-kill -9 "$victim"
-wait "$job"
-rc=$?
-cat ranks.log
-[ "$rc" -ne 124 ] || fail "the job hung after rank 1 was killed"
-[ "$rc" -ne 0 ] || fail "the job exited 0 after rank 1 was killed"
+kill_rank "study kill.toml --out ranks" 1 "$job" ranks.log
 [ ! -e ranks/cases/002_*/summary.json ] || fail "case 2 finished before it was killed: the test proves nothing"
 
 timeout 60 "$mpirun" --oversubscribe -np 2 "$pdsim" study kill.toml --out ranks --threads 1 --resume >resume.log 2>&1

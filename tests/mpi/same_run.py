@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Whether two pdsim run folders hold the same results (tests/mpi/).
 
-usage: same_run.py EXPECTED ACTUAL
+usage: same_run.py [--resumed] EXPECTED ACTUAL
 
 energy.csv, crack.csv, crack_path.csv, damage.png and every probe's csv must
 match byte for byte (where either run wrote them); summary.json key for key
@@ -9,7 +9,10 @@ except the timings, the rank count and its subdomain figures, and the memory
 (per rank), and bond_visits_per_second of ACTUAL over the whole lattice's
 bonds; every frame the .pvd lists (a .vtu, or the .pvtu of a split run,
 read through VTK as ParaView reads it) must hold the same points and arrays,
-bit for bit.  Prints each difference; exit status 1 if any.
+bit for bit.  --resumed: ACTUAL was resumed from a checkpoint, so its
+force_evaluations and linear_evaluations count the resumed process's work
+only (they go with its force_seconds), and are not compared either.  Prints
+each difference; exit status 1 if any.
 """
 import json
 import pathlib
@@ -23,9 +26,9 @@ from vtk.util.numpy_support import vtk_to_numpy
 SKIPPED = {"ranks", "subdomains", "memory", "bond_visits_per_second", "threads"}
 
 
-def summary(folder):
+def summary(folder, skipped):
     s = json.loads((folder / "summary.json").read_text())
-    return {k: v for k, v in s.items() if k not in SKIPPED and "seconds" not in k}
+    return {k: v for k, v in s.items() if k not in skipped and "seconds" not in k}
 
 
 def frames(folder):
@@ -47,8 +50,9 @@ def read_frame(path):
     return out
 
 
-def main(expected, actual):
+def main(expected, actual, resumed=False):
     expected, actual = pathlib.Path(expected), pathlib.Path(actual)
+    skipped = SKIPPED | ({"force_evaluations", "linear_evaluations"} if resumed else set())
     problems = []
     probes = sorted({p.relative_to(expected) for p in expected.glob("probes/*.csv")} |
                     {p.relative_to(actual) for p in actual.glob("probes/*.csv")})
@@ -58,7 +62,7 @@ def main(expected, actual):
             problems.append(f"{name}: present in one run only")
         elif a.exists() and a.read_bytes() != b.read_bytes():
             problems.append(f"{name}: differs")
-    want, got = summary(expected), summary(actual)
+    want, got = summary(expected, skipped), summary(actual, skipped)
     for key in sorted(set(want) | set(got)):
         if want.get(key) != got.get(key):
             problems.append(f"summary.json {key}: {want.get(key)!r} expected, {got.get(key)!r} found")
@@ -87,4 +91,6 @@ def main(expected, actual):
 
 
 if __name__ == "__main__":
-    sys.exit(main(*sys.argv[1:]))
+    args = sys.argv[1:]
+    resumed = "--resumed" in args
+    sys.exit(main(*[a for a in args if a != "--resumed"], resumed=resumed))

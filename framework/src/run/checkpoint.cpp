@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 
+#include "checkpoint_files.hpp"
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
 #include "pdsim/run/boundary_conditions.hpp"
@@ -71,10 +72,6 @@ bool get_str(std::istream& i, std::string& s) {
   return static_cast<bool>(i);
 }
 
-std::filesystem::path checkpoint_dir(const std::filesystem::path& out) {
-  return out / "checkpoints";
-}
-
 std::uint64_t fingerprint(const Scene& scene) {
   // The resolved scene without the output directory, which --out may change.
   toml::table t = scene.resolved();
@@ -125,9 +122,18 @@ std::optional<std::string> checkpoint_payload(const std::filesystem::path& path)
 }  // namespace
 
 void Simulation::write_checkpoint(long step, double t) {
-  Model& m = *model_;
+  if (links_) {
+    write_checkpoint_piece(step, checkpoint_bytes(step, t));
+    return;
+  }
   const auto dir = checkpoint_dir(output_->dir());
   ensure_directory(dir);
+  write_file_atomic(dir / checkpoint_name(step, ".chk"), checkpoint_bytes(step, t));
+  keep_newest(dir, ".chk", 2);
+}
+
+std::string Simulation::checkpoint_bytes(long step, double t) const {
+  const Model& m = *model_;
   std::ostringstream os(std::ios::binary);
   os.write(kMagic, sizeof(kMagic));
   put(os, fingerprint(scene_));
@@ -172,120 +178,115 @@ void Simulation::write_checkpoint(long step, double t) {
   put_str(os, integ.str());
   put(os, crc32(os.str()));
   os.write(kTrailer, sizeof(kTrailer));
-
-  char name[64];
-  std::snprintf(name, sizeof(name), "step_%09ld.chk", step);
-  write_file_atomic(dir / name, os.str());
-
-  // Keep the two newest.
-  std::vector<std::filesystem::path> all;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() == ".chk") all.push_back(e.path());
-  }
-  std::sort(all.begin(), all.end());
-  for (std::size_t i = 0; i + 2 < all.size(); ++i) std::filesystem::remove(all[i]);
+  return os.str();
 }
 
 bool Simulation::load_checkpoint() {
-  Model& m = *model_;
+  if (links_) return load_checkpoint_pieces();
   const auto dir = checkpoint_dir(output_->dir());
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return false;
-  std::vector<std::filesystem::path> all;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() == ".chk") all.push_back(e.path());
-  }
-  std::sort(all.rbegin(), all.rend());  // newest first
+  refuse_checkpoints_of_ranks(dir);
+  auto all = checkpoint_files(dir, ".chk");
+  std::reverse(all.begin(), all.end());  // newest first
   for (const auto& path : all) {
-    const auto payload = checkpoint_payload(path);
-    if (!payload) {
-      std::cerr << "pdsim: " << path.string() << " is incomplete; trying an older checkpoint\n";
-      continue;
+    if (adopt_checkpoint(path)) {
+      std::cerr << "pdsim: resuming from " << path.string() << " (step " << start_step_ << ")\n";
+      return true;
     }
-    std::istringstream in(*payload, std::ios::binary);
-    std::uint64_t fp = 0;
-    get(in, fp);
-    if (fp != fingerprint(scene_)) {
-      throw InputError(path.string() +
-                       ": this checkpoint belongs to a different scene (or other overrides); "
-                       "resume with the same scene and --set options, or remove it");
-    }
-    long step = 0;
-    double t = 0;
-    double wall = 0;
-    get(in, step);
-    get(in, t);
-    get(in, wall);
-    Fields f = m.fields;
-    std::vector<std::uint64_t> alive;
-    std::vector<std::uint8_t> list_alive;
-    const std::size_t cells = m.grid.cells();
-    if (!get_vec(in, f.ux, cells) || !get_vec(in, f.uy, cells) || !get_vec(in, f.vx, m.fields.vx.size()) ||
-        !get_vec(in, f.vy, m.fields.vy.size()) || !get_vec(in, f.fx, cells) || !get_vec(in, f.fy, cells) ||
-        !get_vec(in, alive, m.bonds.alive.size()) || !get_vec(in, list_alive, m.bonds.list.alive.size())) {
-      continue;
-    }
-    std::vector<std::pair<double, double>> works(m.boundaries.size());
-    for (auto& w : works) {
-      get(in, w.first);
-      get(in, w.second);
-    }
-    double prev_time = 0;
-    bool started = false;
-    std::size_t evaluations = 0;
-    get(in, prev_time);
-    get(in, started);
-    get(in, evaluations);
-    std::size_t rows = 0;
-    get(in, rows);
-    if (!in || rows > (1u << 28)) continue;
-    std::vector<EnergyRow> energy(rows);
-    bool ok = true;
-    for (auto& r : energy) {
-      get(in, r.time);
-      get(in, r.kinetic);
-      get(in, r.strain);
-      get(in, r.external_work);
-      ok = ok && get_vec(in, r.boundary_work, m.boundaries.size());
-    }
-    bool has_crack = false;
-    get(in, has_crack);
-    if (!ok || has_crack != static_cast<bool>(crack_)) continue;
-    if (crack_) crack_->load(in);
-    std::size_t entries = 0;
-    get(in, entries);
-    if (!in || entries > (1u << 24)) continue;
-    std::vector<std::pair<double, std::string>> frames(entries);
-    for (auto& fr : frames) {
-      get(in, fr.first);
-      ok = ok && get_str(in, fr.second);
-    }
-    std::string integ;
-    ok = ok && get_str(in, integ);
-    // The payload ends exactly here.
-    if (!ok || !in || in.peek() != std::char_traits<char>::eof()) continue;
-
-    // Complete and consistent: adopt it.
-    m.fields = std::move(f);
-    m.bonds.alive = std::move(alive);
-    m.bonds.list.alive = std::move(list_alive);
-    for (std::size_t i = 0; i < works.size(); ++i) {
-      m.boundaries[i].work = works[i].first;
-      m.boundaries[i].last_power = works[i].second;
-    }
-    boundaries_->restore(prev_time, started);
-    energy_rows_ = std::move(energy);
-    output_->series().restore(std::move(frames));
-    std::istringstream is(integ, std::ios::binary);
-    integrator_->load_state(is);
-    start_step_ = step;
-    start_time_ = t;
-    earlier_wall_seconds_ = wall;
-    summary_.time = t;
-    std::cerr << "pdsim: resuming from " << path.string() << " (step " << step << ")\n";
-    return true;
   }
   return false;
+}
+
+// This process's state (one rank's, on several) from a checkpoint file,
+// when it is complete and consistent with this run (false: try an older
+// one); a corrupted file, or one of another scene, is an input error.
+bool Simulation::adopt_checkpoint(const std::filesystem::path& path) {
+  Model& m = *model_;
+  const auto payload = checkpoint_payload(path);
+  if (!payload) {
+    std::cerr << "pdsim: " << path.string() << " is incomplete; trying an older checkpoint\n";
+    return false;
+  }
+  std::istringstream in(*payload, std::ios::binary);
+  std::uint64_t fp = 0;
+  get(in, fp);
+  if (fp != fingerprint(scene_)) {
+    throw InputError(path.string() +
+                     ": this checkpoint belongs to a different scene (or other overrides); "
+                     "resume with the same scene and --set options, or remove it");
+  }
+  long step = 0;
+  double t = 0;
+  double wall = 0;
+  get(in, step);
+  get(in, t);
+  get(in, wall);
+  Fields f = m.fields;
+  std::vector<std::uint64_t> alive;
+  std::vector<std::uint8_t> list_alive;
+  const std::size_t cells = m.grid.cells();
+  if (!get_vec(in, f.ux, cells) || !get_vec(in, f.uy, cells) || !get_vec(in, f.vx, m.fields.vx.size()) ||
+      !get_vec(in, f.vy, m.fields.vy.size()) || !get_vec(in, f.fx, cells) || !get_vec(in, f.fy, cells) ||
+      !get_vec(in, alive, m.bonds.alive.size()) || !get_vec(in, list_alive, m.bonds.list.alive.size())) {
+    return false;
+  }
+  std::vector<std::pair<double, double>> works(m.boundaries.size());
+  for (auto& w : works) {
+    get(in, w.first);
+    get(in, w.second);
+  }
+  double prev_time = 0;
+  bool started = false;
+  std::size_t evaluations = 0;
+  get(in, prev_time);
+  get(in, started);
+  get(in, evaluations);
+  std::size_t rows = 0;
+  get(in, rows);
+  if (!in || rows > (1u << 28)) return false;
+  std::vector<EnergyRow> energy(rows);
+  bool ok = true;
+  for (auto& r : energy) {
+    get(in, r.time);
+    get(in, r.kinetic);
+    get(in, r.strain);
+    get(in, r.external_work);
+    ok = ok && get_vec(in, r.boundary_work, m.boundaries.size());
+  }
+  bool has_crack = false;
+  get(in, has_crack);
+  if (!ok || has_crack != static_cast<bool>(crack_)) return false;
+  if (crack_) crack_->load(in);
+  std::size_t entries = 0;
+  get(in, entries);
+  if (!in || entries > (1u << 24)) return false;
+  std::vector<std::pair<double, std::string>> frames(entries);
+  for (auto& fr : frames) {
+    get(in, fr.first);
+    ok = ok && get_str(in, fr.second);
+  }
+  std::string integ;
+  ok = ok && get_str(in, integ);
+  // The payload ends exactly here.
+  if (!ok || !in || in.peek() != std::char_traits<char>::eof()) return false;
+
+  // Complete and consistent: adopt it.
+  m.fields = std::move(f);
+  m.bonds.alive = std::move(alive);
+  m.bonds.list.alive = std::move(list_alive);
+  for (std::size_t i = 0; i < works.size(); ++i) {
+    m.boundaries[i].work = works[i].first;
+    m.boundaries[i].last_power = works[i].second;
+  }
+  boundaries_->restore(prev_time, started);
+  energy_rows_ = std::move(energy);
+  output_->series().restore(std::move(frames));
+  std::istringstream is(integ, std::ios::binary);
+  integrator_->load_state(is);
+  start_step_ = step;
+  start_time_ = t;
+  earlier_wall_seconds_ = wall;
+  summary_.time = t;
+  return true;
 }
 
 }  // namespace pdsim

@@ -67,7 +67,6 @@ void Simulation::setup() {
     });
   }
   model_ = Model::build(scene_, registry_, ModelNeeds{!integrator_->is_static()}, links_);
-  refuse_what_ranks_cannot_write();
   boundaries_ = std::make_unique<BoundaryConditions>(*model_);
 
   std::string stem = std::filesystem::path(scene_.file()).stem().string();

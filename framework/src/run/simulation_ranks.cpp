@@ -1,7 +1,7 @@
 // What a run split over ranks does beyond one process's run
-// (docs/mpi.md "Subdomains"): what it refuses, the agreement of the ranks
-// on rank 0's file work and on stopping, and the counts and halo figures of
-// summary.json.
+// (docs/mpi.md "Subdomains"): the agreement of the ranks on rank 0's file
+// work, on input errors and on stopping, and the counts and halo figures
+// of summary.json.
 #include <csignal>
 #include <exception>
 
@@ -9,21 +9,33 @@
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/rank_links.hpp"
 #include "pdsim/run/simulation.hpp"
-#include "pdsim/scene/scene.hpp"
 
 namespace pdsim {
 
-void Simulation::refuse_what_ranks_cannot_write() const {
-  if (!links_) return;
-  const std::string ranks = " is not supported on several ranks yet (this run has " + std::to_string(links_->count) +
-                            "); run the scene as one process (docs/mpi.md)";
-  const Params output = scene_.section("output");
-  if (output.integer("checkpoint_every") > 0) output.fail("checkpoint_every", "a checkpoint" + ranks);
-  if (options_.resume) throw InputError("pdsim run --resume" + ranks);
-}
-
 void Simulation::on_root(const std::function<void()>& fn) {
   run_on_root(links_.get(), fn);
+}
+
+void Simulation::on_every_rank(const std::function<void()>& fn) const {
+  if (!links_) {
+    fn();
+    return;
+  }
+  std::string message;
+  try {
+    fn();
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  const double none = -static_cast<double>(links_->count);
+  const int first = static_cast<int>(-links_->max_all(message.empty() ? none : -static_cast<double>(links_->rank)));
+  if (first == links_->count) return;
+  // The failing rank's text, for rank 0 to print.
+  std::vector<std::uint8_t> mine;
+  if (links_->rank == first) mine.assign(message.begin(), message.end());
+  const std::vector<std::uint8_t> text = links_->gather_to_root(mine);
+  if (links_->rank == 0) throw InputError(std::string(text.begin(), text.end()));
+  throw PeerFailure(kExitInvalidInput);
 }
 
 bool Simulation::any_rank_stopping() {

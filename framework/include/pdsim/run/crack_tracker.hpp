@@ -55,6 +55,9 @@ class CrackTracker {
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
+  // After every rank loaded its checkpoint: whether the crack has
+  // initiated, which rank 0 alone knows (collective).
+  void agree_after_load() { initiated_ = lattice_.agree(initiation_time_ >= 0); }
 
  private:
   double threshold_;

@@ -96,9 +96,11 @@ class Simulation final : public IntegratorHost {
  private:
   void setup();
   // A run split over ranks (simulation_ranks.cpp, docs/mpi.md "Subdomains").
-  void refuse_what_ranks_cannot_write() const;
   // Runs fn on rank 0 alone, then every rank learns whether it failed.
   void on_root(const std::function<void()>& fn);
+  // Runs fn on every rank; an input error on any of them is reported once,
+  // by rank 0 (the lowest failing rank's message), and ends every rank.
+  void on_every_rank(const std::function<void()>& fn) const;
   bool root() const { return !links_ || links_->rank == 0; }
   // Whether any rank was asked to stop (each rank then stops at this step).
   bool any_rank_stopping();
@@ -109,8 +111,16 @@ class Simulation final : public IntegratorHost {
   void sum_counts_over_ranks();
   void fill_split_summary();
   void record_energy(double t);
+  // Checkpoints (checkpoint.cpp; on several ranks checkpoint_ranks.cpp).
   void write_checkpoint(long step, double t);
+  std::string checkpoint_bytes(long step, double t) const;
   bool load_checkpoint();
+  bool adopt_checkpoint(const std::filesystem::path& path);
+  void write_checkpoint_piece(long step, const std::string& bytes);
+  bool load_checkpoint_pieces();
+  // One process: an input error when the directory holds a split run's
+  // checkpoints.
+  void refuse_checkpoints_of_ranks(const std::filesystem::path& dir) const;
   void finish_summary();
   // The end of a dynamic run: energy.csv, the crack's tables and damage.png.
   void write_dynamic_outputs();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <barrier>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -100,6 +102,13 @@ MicrostructureInput lattice_input(const SceneOptions& o, int layers) {
   in.bounds = {{0.0, 0.0}, {o.nx * o.dx, o.ny * o.dx}};
   in.spacing = o.dx;
   in.horizon = o.m * o.dx;
+  return in;
+}
+
+// The same with a round hole (centre c, radius r) cut out of the body.
+MicrostructureInput holed_lattice_input(const SceneOptions& o, int layers, Vec2 c, double r) {
+  MicrostructureInput in = lattice_input(o, layers);
+  std::erase_if(in.points, [&](Vec2 p) { return (p.x - c.x) * (p.x - c.x) + (p.y - c.y) * (p.y - c.y) <= r * r; });
   return in;
 }
 
@@ -272,19 +281,90 @@ TEST(VoronoiSobol, SeedsOutsideTheBodyShapeAreSkipped) {
   o.nx = 100;
   o.ny = 100;
   o.grains = 200;
-  MicrostructureInput in = lattice_input(o, 0);
   const Vec2 c{0.5e-3, 0.5e-3};
   const double r = 0.3e-3;  // the hole takes 28 % of the box
-  std::vector<Vec2> kept;
-  for (const Vec2& p : in.points) {
-    if (dist2(p, c) > r * r) kept.push_back(p);
-  }
-  in.points = kept;
+  const MicrostructureInput in = holed_lattice_input(o, 0, c, r);
   const GrainMap map = Generator(o).plugin->generate(in);
   // The seed's lattice cell must hold a body point: no seed deeper in the
   // hole than a cell diagonal from its edge.
   for (const Vec2& s : map.seeds) EXPECT_GT(std::sqrt(dist2(s, c)), r - o.dx * std::numbers::sqrt2);
   EXPECT_EQ(distinct_grains_in_body(map, in), 200u);
+}
+
+// The ranks of a split lattice (docs/mpi.md "Damage over ranks") as
+// threads: sum_over_ranks adds every thread's counts, element by element,
+// as the ranks' gather and sum do.
+class ThreadRanks {
+ public:
+  explicit ThreadRanks(int n) : barrier_(n), parts_(static_cast<std::size_t>(n)) {}
+  std::vector<double> sum(int rank, const std::vector<double>& mine) {
+    parts_[static_cast<std::size_t>(rank)] = mine;
+    barrier_.arrive_and_wait();
+    std::vector<double> total(mine.size(), 0.0);
+    for (const auto& part : parts_) {
+      for (std::size_t k = 0; k < total.size(); ++k) total[k] += part[k];
+    }
+    barrier_.arrive_and_wait();  // all have read the parts before the next sum writes them
+    return total;
+  }
+
+ private:
+  std::barrier<> barrier_;
+  std::vector<std::vector<double>> parts_;
+};
+
+// A lattice cut into bands of rows, each generated alone with the points it
+// owns and ghost rows on either side, keeps the seeds of the whole lattice,
+// and its points get the grains they get there.  The body has a hole (seed
+// candidates in it are rejected) and about 10 points per grain (seeds left
+// without a point are dropped and replaced).
+TEST(VoronoiSobol, ALatticeSplitIntoBandsKeepsTheSeedsOfTheWholeLattice) {
+  SceneOptions o;
+  o.nx = 30;
+  o.ny = 24;
+  o.grains = 60;
+  const MicrostructureInput whole = holed_lattice_input(o, 3, {15.0 * o.dx, 12.0 * o.dx}, 6.0 * o.dx);
+  const GrainMap one = Generator(o).plugin->generate(whole);
+
+  constexpr int kRanks = 3, kRows = 8, kGhostRows = 3;
+  auto row = [&](Vec2 p) { return static_cast<int>(std::floor(p.y / o.dx)); };
+  std::vector<MicrostructureInput> in(kRanks, whole);
+  std::vector<std::vector<std::size_t>> at(kRanks);  // each point's index in the whole lattice
+  std::vector<Generator> generators;
+  ThreadRanks ranks(kRanks);
+  for (int r = 0; r < kRanks; ++r) {
+    in[r].points.clear();
+    in[r].owned_first = in[r].owned_end = 0;
+    for (std::size_t p = 0; p < whole.points.size(); ++p) {
+      const int j = row(whole.points[p]);
+      if (j < r * kRows - kGhostRows || j >= (r + 1) * kRows + kGhostRows) continue;
+      in[r].points.push_back(whole.points[p]);
+      at[r].push_back(p);
+      // Rows are in order: the owned ones follow the ghost rows below.
+      if (j < r * kRows) in[r].owned_first = in[r].points.size();
+      if (j < (r + 1) * kRows) in[r].owned_end = in[r].points.size();
+    }
+    in[r].sum_over_ranks = [&ranks, r](const std::vector<double>& mine) { return ranks.sum(r, mine); };
+    generators.emplace_back(o);
+  }
+  std::vector<GrainMap> maps(kRanks);
+  std::vector<std::thread> threads;
+  for (int r = 0; r < kRanks; ++r) {
+    threads.emplace_back([&, r] { maps[r] = generators[r].plugin->generate(in[r]); });
+  }
+  for (auto& t : threads) t.join();
+
+  for (int r = 0; r < kRanks; ++r) {
+    SCOPED_TRACE("band " + std::to_string(r));
+    ASSERT_EQ(maps[r].seeds.size(), one.seeds.size());
+    for (std::size_t g = 0; g < one.seeds.size(); ++g) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(maps[r].seeds[g].x), std::bit_cast<std::uint64_t>(one.seeds[g].x));
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(maps[r].seeds[g].y), std::bit_cast<std::uint64_t>(one.seeds[g].y));
+    }
+    EXPECT_EQ(maps[r].orientation_deg, one.orientation_deg);
+    ASSERT_EQ(maps[r].grain.size(), at[r].size());
+    for (std::size_t p = 0; p < at[r].size(); ++p) EXPECT_EQ(maps[r].grain[p], one.grain[at[r][p]]);
+  }
 }
 
 TEST(VoronoiSobol, OrientationsAreUniformInTheRange) {

@@ -50,10 +50,13 @@ struct Fixture {
 
 const char* kSurfaces[] = {"energy", "moment"};
 
-// surface: the surface correction, "" for the scene default.
-Fixture make(int which, int n, double m, bool damage, const std::string& surface = "") {
+// surface: the surface correction, "" for the scene default; shallow: the
+// layout of the shallow bonds (lattice.shallow_bonds), "" for the default.
+Fixture make(int which, int n, double m, bool damage, const std::string& surface = "",
+             const std::string& shallow = "") {
   const std::string L = format_real(n * 1e-3);
   const std::string text = "[scene]\nthickness = 1e-3\n[lattice]\nspacing = 1e-3\nhorizon_factor = " + format_real(m) +
+                           (shallow.empty() ? "" : "\nshallow_bonds = \"" + shallow + "\"") +
                            "\n[body]\nshape = \"rectangle\"\nmin = [0.0, 0.0]\nmax = [" + L + ", " + L +
                            "]\n[material]\n" + material(which) +
                            (damage ? "[damage]\ntype = \"critical_stretch\"\n" : "") +
@@ -102,6 +105,20 @@ void BM_ForceCorrection(benchmark::State& state) {
   state.SetLabel(std::string("osb_cubic ") + kSurfaces[state.range(0)]);
   for (auto _ : state) {
     f.model->internal_force(state.range(1) != 0);
+    benchmark::DoNotOptimize(f.model->fields.fx.data());
+  }
+  report(state, *f.model);
+}
+
+// BM_Force with the shallow bonds in one layout: args model, damage (as
+// BM_Force), layout (0 pieces, 1 arrays); 250 x 250, m = 6.
+void BM_ForceLayout(benchmark::State& state) {
+  const int which = static_cast<int>(state.range(0));
+  const char* layout = state.range(2) == 0 ? "pieces" : "arrays";
+  Fixture f = make(which, 250, 6.0, state.range(1) != 0, "", layout);
+  state.SetLabel(std::string(kNames[which]) + " " + layout);
+  for (auto _ : state) {
+    f.model->internal_force(state.range(1) == 1);
     benchmark::DoNotOptimize(f.model->fields.fx.data());
   }
   report(state, *f.model);
@@ -174,6 +191,7 @@ void BM_S43(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Force)->Apply(ForceArgs);
+BENCHMARK(BM_ForceLayout)->ArgsProduct({{0, 2}, {0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ForceCorrection)
     ->Args({0, 0})
     ->Args({1, 0})

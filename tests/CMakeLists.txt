@@ -120,20 +120,28 @@ endif()
 if(PDSIM_MPI AND PDSIM_MPIEXEC)
   set(pdsim_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
   set(pdsim_mpi_tests)
+  # An MPI test: bash runs tests/mpi/SCRIPT with the pdsim program, mpirun
+  # and the further arguments (PDSIM_SOURCE_DIR, as scripts/test.sh sets it
+  # for its bare copy, says where the scripts are read from).
+  set(pdsim_mpi_source "\"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
+  set(pdsim_mpi_python "\"${Python3_EXECUTABLE}\"")
+  function(pdsim_mpi_test name script)
+    set(args "")
+    foreach(a ${ARGN})
+      string(APPEND args " ${a}")
+    endforeach()
+    add_test(NAME ${name}
+             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/${script}\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\"${args}")
+    set(pdsim_mpi_tests ${pdsim_mpi_tests} ${name} PARENT_SCOPE)
+  endfunction()
   foreach(np 2 3)
-    add_test(NAME Mpi.InputErrorsOn${np}RanksAreReportedOnce
-             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/errors_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
-    list(APPEND pdsim_mpi_tests Mpi.InputErrorsOn${np}RanksAreReportedOnce)
+    pdsim_mpi_test(Mpi.InputErrorsOn${np}RanksAreReportedOnce errors_test.sh ${np})
   endforeach()
   if(PDSIM_PYTHON3)
     foreach(np 2 3 4)
-      add_test(NAME Mpi.StudyOn${np}RanksGivesTheSerialResults
-               COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/study_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
-      list(APPEND pdsim_mpi_tests Mpi.StudyOn${np}RanksGivesTheSerialResults)
+      pdsim_mpi_test(Mpi.StudyOn${np}RanksGivesTheSerialResults study_test.sh ${np})
     endforeach()
-    add_test(NAME Mpi.KilledRankEndsTheStudyAndResumeCompletesIt
-             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/kill_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\"")
-    list(APPEND pdsim_mpi_tests Mpi.KilledRankEndsTheStudyAndResumeCompletesIt)
+    pdsim_mpi_test(Mpi.KilledRankEndsTheStudyAndResumeCompletesIt kill_test.sh)
   endif()
   # One scene split over the ranks, compared with one process bit for bit;
   # same_run.py reads the frames through VTK's Python module.
@@ -142,32 +150,23 @@ if(PDSIM_MPI AND PDSIM_MPIEXEC)
                     OUTPUT_QUIET ERROR_QUIET)
     if(pdsim_no_vtk_python EQUAL 0)
       foreach(np 2 3 4)
-        add_test(NAME Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess
-                 COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np} \"${Python3_EXECUTABLE}\" \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
-        list(APPEND pdsim_mpi_tests Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess)
-        add_test(NAME Mpi.DamageSplitOver${np}RanksGivesTheBitsOfOneProcess
-                 COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_damage_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np} \"${Python3_EXECUTABLE}\" \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
-        list(APPEND pdsim_mpi_tests Mpi.DamageSplitOver${np}RanksGivesTheBitsOfOneProcess)
+        pdsim_mpi_test(Mpi.SceneSplitOver${np}RanksGivesTheBitsOfOneProcess split_test.sh ${np} ${pdsim_mpi_python}
+                       ${pdsim_mpi_source})
+        pdsim_mpi_test(Mpi.DamageSplitOver${np}RanksGivesTheBitsOfOneProcess split_damage_test.sh ${np}
+                       ${pdsim_mpi_python} ${pdsim_mpi_source})
       endforeach()
       foreach(np 2 3)
-        add_test(NAME Mpi.CompareOver${np}RanksGivesTheComparisonOfOneProcess
-                 COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/compare_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np} \"${Python3_EXECUTABLE}\" \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}\"")
-        list(APPEND pdsim_mpi_tests Mpi.CompareOver${np}RanksGivesTheComparisonOfOneProcess)
+        pdsim_mpi_test(Mpi.CompareOver${np}RanksGivesTheComparisonOfOneProcess compare_test.sh ${np}
+                       ${pdsim_mpi_python} ${pdsim_mpi_source})
       endforeach()
-      add_test(NAME Mpi.KilledRankOfASplitRunResumesToTheUninterruptedResults
-               COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_kill_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" \"${Python3_EXECUTABLE}\"")
-      list(APPEND pdsim_mpi_tests Mpi.KilledRankOfASplitRunResumesToTheUninterruptedResults)
+      pdsim_mpi_test(Mpi.KilledRankOfASplitRunResumesToTheUninterruptedResults split_kill_test.sh ${pdsim_mpi_python})
     else()
       message(STATUS "No vtk and numpy for ${Python3_EXECUTABLE}: the split-scene MPI tests are not registered")
     endif()
   endif()
-  add_test(NAME Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3
-           COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_failure_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" 3")
-  list(APPEND pdsim_mpi_tests Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3)
+  pdsim_mpi_test(Mpi.NumericalFailureOnSplitRanksEndsThemAllWithExit3 split_failure_test.sh 3)
   foreach(np 2 3)
-    add_test(NAME Mpi.SigtermStopsSplitRanksTogetherWithWholeOutputs${np}
-             COMMAND bash -c "exec bash \"\${PDSIM_SOURCE_DIR:-${PROJECT_SOURCE_DIR}}/tests/mpi/split_signal_test.sh\" \"$<TARGET_FILE:pdsim>\" \"${PDSIM_MPIEXEC}\" ${np}")
-    list(APPEND pdsim_mpi_tests Mpi.SigtermStopsSplitRanksTogetherWithWholeOutputs${np})
+    pdsim_mpi_test(Mpi.SigtermStopsSplitRanksTogetherWithWholeOutputs${np} split_signal_test.sh ${np})
   endforeach()
   set_tests_properties(${pdsim_mpi_tests} PROPERTIES ENVIRONMENT "${pdsim_mpi_env}" TIMEOUT 120 LABELS mpi)
 endif()

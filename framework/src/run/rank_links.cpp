@@ -46,4 +46,15 @@ void run_on_root(const RankLinks* links, const std::function<void()>& fn) {
   if (agreed != 0) throw PeerFailure(static_cast<int>(agreed));
 }
 
+FirstFailure first_failure(const RankLinks& links, bool failed, const std::string& message) {
+  // The largest of minus the failing ranks: the lowest of them.
+  const double none = -static_cast<double>(links.count);
+  const int first = static_cast<int>(-links.max_all(failed ? -static_cast<double>(links.rank) : none));
+  if (first == links.count) return {};
+  std::vector<std::uint8_t> mine;
+  if (links.rank == first) mine.assign(message.begin(), message.end());
+  const std::vector<std::uint8_t> text = links.gather_to_root(mine);
+  return {first, std::string(text.begin(), text.end())};
+}
+
 }  // namespace pdsim

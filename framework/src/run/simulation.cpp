@@ -175,7 +175,6 @@ int Simulation::run() {
     if (links_ && !agreed_failure_) return;
     finish_summary();
     if (!options_.write_outputs || !root()) return;
-    if (links_) summary_.error = agreed_failure_message_;
     try {
       write_file_atomic(output_->dir() / "summary.json", summary_json(summary_));
     } catch (const OutputError&) {
@@ -196,7 +195,7 @@ int Simulation::run() {
     record_failure(e.what());
     throw;
   } catch (const PeerFailure&) {
-    if (agreed_failure_) record_failure("");
+    if (agreed_failure_) record_failure(agreed_failure_message_);  // rank 0: the failing rank's message
     throw;
   }
   // A stop asked of this run alone ends it as SIGINT would.

@@ -22,19 +22,16 @@ void Simulation::on_every_rank(const std::function<void()>& fn) const {
     return;
   }
   std::string message;
+  bool failed = false;
   try {
     fn();
   } catch (const InputError& e) {
+    failed = true;
     message = e.what();
   }
-  const double none = -static_cast<double>(links_->count);
-  const int first = static_cast<int>(-links_->max_all(message.empty() ? none : -static_cast<double>(links_->rank)));
-  if (first == links_->count) return;
-  // The failing rank's text, for rank 0 to print.
-  std::vector<std::uint8_t> mine;
-  if (links_->rank == first) mine.assign(message.begin(), message.end());
-  const std::vector<std::uint8_t> text = links_->gather_to_root(mine);
-  if (links_->rank == 0) throw InputError(std::string(text.begin(), text.end()));
+  const FirstFailure first = first_failure(*links_, failed, message);
+  if (first.rank < 0) return;
+  if (links_->rank == 0) throw InputError(first.message);
   throw PeerFailure(kExitInvalidInput);
 }
 
@@ -53,30 +50,20 @@ void Simulation::check_finite_on_every_rank(long step, double t) const {
     return;
   }
   std::exception_ptr error;
+  std::string message;
   try {
     check_finite(step, t);
-  } catch (const NumericalError&) {
+  } catch (const NumericalError& e) {
     error = std::current_exception();
+    message = e.what();
   }
-  const double none = -static_cast<double>(links_->count);
-  const double first = -links_->max_all(error ? -static_cast<double>(links_->rank) : none);
-  if (first == -none) return;
   // Every rank ends here: rank 0 learns the failing rank's message, so that
   // the summary says what one process's says.
-  const bool failing = static_cast<int>(first) == links_->rank;
-  std::string message;
-  if (failing) {
-    try {
-      std::rethrow_exception(error);
-    } catch (const NumericalError& e) {
-      message = e.what();
-    }
-  }
-  const std::vector<std::uint8_t> text =
-      links_->gather_to_root(std::vector<std::uint8_t>(message.begin(), message.end()));
+  const FirstFailure first = first_failure(*links_, static_cast<bool>(error), message);
+  if (first.rank < 0) return;
   agreed_failure_ = true;
-  agreed_failure_message_.assign(text.begin(), text.end());
-  if (failing) std::rethrow_exception(error);
+  agreed_failure_message_ = first.message;
+  if (first.rank == links_->rank) std::rethrow_exception(error);
   throw PeerFailure(kExitNumerical);
 }
 

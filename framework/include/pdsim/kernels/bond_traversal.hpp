@@ -118,7 +118,7 @@ inline constexpr bool kTermBreaks = [] {
 // stored in the loop and scanned after it; false (default), an any-broke
 // reduction and a second walk of the offset when it is set.  GCC runs the
 // bond-based force scalar in the second form (3.5 times slower), and the
-// state-based force in s43 is 5 % faster in it; docs/performance.md.
+// state-based force in s43 is 2.5-5 % faster in it; docs/performance.md.
 template <class Term>
 inline constexpr bool kTermFlagsBreaks = [] {
   if constexpr (requires { Term::kFlagsBreaks; })

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include "pdsim/model/subdomain.hpp"
 
@@ -26,5 +27,13 @@ class PeerFailure : public std::runtime_error {
 // rank learns whether it failed: rank 0 rethrows its exception, the others
 // throw PeerFailure with its exit code.  Collective.
 void run_on_root(const RankLinks* links, const std::function<void()>& fn);
+
+// The lowest rank that failed (-1: none), and on rank 0 that rank's
+// message (empty on the others).  Collective.
+struct FirstFailure {
+  int rank = -1;
+  std::string message;
+};
+FirstFailure first_failure(const RankLinks& links, bool failed, const std::string& message);
 
 }  // namespace pdsim

@@ -106,6 +106,17 @@ std::vector<std::uint8_t> gather_to_root(const std::vector<std::uint8_t>& mine) 
   return all;
 }
 
+std::vector<std::uint8_t> broadcast_from_root(const std::vector<std::uint8_t>& root_bytes) {
+  if (!g_started) return root_bytes;
+  // The size first, so that every rank refuses an oversized one alike.
+  std::int64_t n = g_rank == 0 ? static_cast<std::int64_t>(root_bytes.size()) : 0;
+  check(MPI_Bcast(&n, 1, MPI_INT64_T, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  if (n > std::numeric_limits<int>::max()) throw std::runtime_error("MPI: broadcast_from_root of more than 2^31 bytes");
+  std::vector<std::uint8_t> out = g_rank == 0 ? root_bytes : std::vector<std::uint8_t>(static_cast<std::size_t>(n));
+  check(MPI_Bcast(out.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD), "MPI_Bcast");
+  return out;
+}
+
 void exchange(int to, const std::vector<double>& send, int from, std::vector<double>& receive) {
   if (!g_started) throw std::logic_error("ranks::exchange before MPI started");
   constexpr int kTag = 7;

@@ -36,6 +36,9 @@ std::int64_t sum_all(std::int64_t mine) {
 std::vector<std::uint8_t> gather_to_root(const std::vector<std::uint8_t>& mine) {
   return mine;
 }
+std::vector<std::uint8_t> broadcast_from_root(const std::vector<std::uint8_t>& root_bytes) {
+  return root_bytes;
+}
 void exchange(int to, const std::vector<double>&, int from, std::vector<double>&) {
   if (to >= 0 || from >= 0) throw std::logic_error("ranks::exchange on a build without MPI");
 }

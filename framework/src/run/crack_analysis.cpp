@@ -6,36 +6,54 @@
 
 namespace pdsim {
 
-namespace {
-// The 8 neighbours of a cell; the grid's pad (one stencil radius, at least
-// one cell) keeps them inside the arrays.
-template <class F>
-void for_each_neighbour(const Grid& g, std::ptrdiff_t c, F&& f) {
-  for (int dj = -1; dj <= 1; ++dj) {
-    for (int di = -1; di <= 1; ++di) {
-      if (di || dj) f(c + di + dj * g.stride());
-    }
-  }
+LatticeFrame LatticeFrame::of(const Grid& grid, int total_rows) {
+  LatticeFrame f;
+  f.nx = grid.nx();
+  f.ny = total_rows;
+  f.dx = grid.dx();
+  f.origin = grid.origin();
+  return f;
 }
-}  // namespace
 
-CrackPieces crack_pieces(const Grid& g, const std::vector<unsigned char>& cracked) {
+std::ptrdiff_t find_cell(const CellSet& set, std::int64_t id) {
+  const auto it = std::lower_bound(set.begin(), set.end(), id);
+  return it != set.end() && *it == id ? it - set.begin() : -1;
+}
+
+CellSet with_neighbours(const LatticeFrame& frame, const CellSet& set) {
+  CellSet out;
+  out.reserve(set.size() * 9);
+  for (const auto id : set) {
+    out.push_back(id);
+    frame.for_each_neighbour(id, [&](std::int64_t n) { out.push_back(n); });
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+int CellAnchors::at(std::int64_t id) const {
+  const auto k = find_cell(cells, id);
+  return k < 0 ? -1 : root[static_cast<std::size_t>(k)];
+}
+
+CrackPieces crack_pieces(const LatticeFrame& frame, const CellSet& cracked) {
   CrackPieces p;
-  p.label.assign(g.cells(), -1);
-  std::vector<std::ptrdiff_t> stack;
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    const auto start = static_cast<std::ptrdiff_t>(s);
-    if (!cracked[s] || !g.exists(start) || p.label[s] >= 0) continue;
+  p.label.assign(cracked.size(), -1);
+  std::vector<std::size_t> stack;
+  for (std::size_t s = 0; s < cracked.size(); ++s) {
+    if (p.label[s] >= 0) continue;
     const int id = p.count++;
     p.label[s] = id;
-    stack.push_back(start);
+    stack.push_back(s);
     while (!stack.empty()) {
-      const auto c = stack.back();
+      const auto k = stack.back();
       stack.pop_back();
-      for_each_neighbour(g, c, [&](std::ptrdiff_t n) {
-        if (cracked[n] && g.exists(n) && p.label[n] < 0) {
-          p.label[n] = id;
-          stack.push_back(n);
+      frame.for_each_neighbour(cracked[k], [&](std::int64_t n) {
+        const auto at = find_cell(cracked, n);
+        if (at >= 0 && p.label[static_cast<std::size_t>(at)] < 0) {
+          p.label[static_cast<std::size_t>(at)] = id;
+          stack.push_back(static_cast<std::size_t>(at));
         }
       });
     }
@@ -43,18 +61,17 @@ CrackPieces crack_pieces(const Grid& g, const std::vector<unsigned char>& cracke
   return p;
 }
 
-std::vector<std::vector<int>> roots_of_pieces(const Grid& g, const CrackPieces& pieces,
-                                              const std::vector<int>& anchor) {
+std::vector<std::vector<int>> roots_of_pieces(const LatticeFrame& frame, const CellSet& cracked,
+                                              const CrackPieces& pieces, const CellAnchors& anchors) {
   std::vector<std::vector<int>> roots(static_cast<std::size_t>(pieces.count));
-  auto add = [&](int piece, int root) {
-    if (root >= 0) roots[static_cast<std::size_t>(piece)].push_back(root);
-  };
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    const int piece = pieces.label[s];
-    if (piece < 0) continue;
-    const auto c = static_cast<std::ptrdiff_t>(s);
-    add(piece, anchor[s]);
-    for_each_neighbour(g, c, [&](std::ptrdiff_t n) { add(piece, anchor[static_cast<std::size_t>(n)]); });
+  for (std::size_t s = 0; s < cracked.size(); ++s) {
+    auto& mine = roots[static_cast<std::size_t>(pieces.label[s])];
+    auto add = [&](std::int64_t id) {
+      const int root = anchors.at(id);
+      if (root >= 0) mine.push_back(root);
+    };
+    add(cracked[s]);
+    frame.for_each_neighbour(cracked[s], add);
   }
   for (auto& r : roots) {
     std::sort(r.begin(), r.end());
@@ -68,19 +85,17 @@ bool cracks_linked(const std::vector<std::vector<int>>& roots_of_pieces) {
                      [](const std::vector<int>& r) { return r.size() >= 2; });
 }
 
-SeparatePieces separate_pieces(const Grid& g, const CrackPieces& pieces,
-                               const std::vector<std::vector<int>>& roots_of_pieces,
-                               const std::vector<unsigned char>& excluded, double min_extent) {
+SeparatePieces separate_pieces(const LatticeFrame& frame, const CellSet& cracked, const CrackPieces& pieces,
+                               const std::vector<std::vector<int>>& roots_of_pieces, const CellSet& excluded,
+                               double min_extent) {
   const std::size_t n = static_cast<std::size_t>(pieces.count);
   std::vector<unsigned char> out(n, 0);  // touches the initial zone
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> x0(n, inf), x1(n, -inf), y0(n, inf), y1(n, -inf);
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    const int piece = pieces.label[s];
-    if (piece < 0) continue;
-    const auto k = static_cast<std::size_t>(piece);
-    if (excluded[s]) out[k] = 1;
-    const Vec2 p = g.position(static_cast<std::ptrdiff_t>(s));
+  for (std::size_t s = 0; s < cracked.size(); ++s) {
+    const auto k = static_cast<std::size_t>(pieces.label[s]);
+    if (contains(excluded, cracked[s])) out[k] = 1;
+    const Vec2 p = frame.position(cracked[s]);
     x0[k] = std::min(x0[k], p.x);
     x1[k] = std::max(x1[k], p.x);
     y0[k] = std::min(y0[k], p.y);
@@ -90,25 +105,22 @@ SeparatePieces separate_pieces(const Grid& g, const CrackPieces& pieces,
   for (std::size_t k = 0; k < n; ++k) {
     if (out[k] || !roots_of_pieces[k].empty()) continue;
     const double extent = std::hypot(x1[k] - x0[k], y1[k] - y0[k]);
-    if (extent + 1e-12 * g.dx() < min_extent) continue;
+    if (extent + 1e-12 * frame.dx < min_extent) continue;
     ++result.count;
     result.largest_extent = std::max(result.largest_extent, extent);
   }
   return result;
 }
 
-Centreline crack_centreline(const Grid& g, const std::vector<unsigned char>& in_crack) {
+Centreline crack_centreline(const LatticeFrame& frame, const CellSet& in_crack) {
   Centreline line;
-  int i0 = std::numeric_limits<int>::max(), i1 = std::numeric_limits<int>::min(), j0 = i0, j1 = i1;
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    if (!in_crack[s]) continue;
-    const auto c = static_cast<std::ptrdiff_t>(s);
-    i0 = std::min(i0, g.i_of(c));
-    i1 = std::max(i1, g.i_of(c));
-    j0 = std::min(j0, g.j_of(c));
-    j1 = std::max(j1, g.j_of(c));
+  if (in_crack.empty()) return line;
+  int i0 = std::numeric_limits<int>::max(), i1 = std::numeric_limits<int>::min();
+  for (const auto id : in_crack) {
+    i0 = std::min(i0, frame.i_of(id));
+    i1 = std::max(i1, frame.i_of(id));
   }
-  if (i1 < i0) return line;
+  const int j0 = frame.j_of(in_crack.front()), j1 = frame.j_of(in_crack.back());  // ids ascend by row
   line.rows_along_y = (j1 - j0) >= (i1 - i0);
   const int first = line.rows_along_y ? j0 : i0, last = line.rows_along_y ? j1 : i1;
   std::vector<double> sum(static_cast<std::size_t>(last - first + 1), 0.0);
@@ -117,11 +129,9 @@ Centreline crack_centreline(const Grid& g, const std::vector<unsigned char>& in_
     r.low = std::numeric_limits<double>::infinity();
     r.high = -r.low;
   }
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    if (!in_crack[s]) continue;
-    const auto c = static_cast<std::ptrdiff_t>(s);
-    const Vec2 p = g.position(c);
-    const int row = (line.rows_along_y ? g.j_of(c) : g.i_of(c)) - first;
+  for (const auto id : in_crack) {
+    const Vec2 p = frame.position(id);
+    const int row = (line.rows_along_y ? frame.j_of(id) : frame.i_of(id)) - first;
     const double across = line.rows_along_y ? p.x : p.y;
     auto& r = rows[static_cast<std::size_t>(row)];
     r.at = line.rows_along_y ? p.y : p.x;
@@ -150,20 +160,18 @@ double cubic_misorientation_deg(double a_deg, double b_deg) {
   return std::min(d, 90.0 - d);
 }
 
-BoundaryMisorientation boundary_misorientation(const Grid& g, const std::vector<int>& grain,
-                                               const std::vector<double>& orientation_deg,
-                                               const std::vector<unsigned char>& cracked,
-                                               const std::vector<unsigned char>& in_crack, double zone_radius) {
-  BoundaryMisorientation b;
-  if (grain.empty()) return b;
-  // The process zone: cells within zone_radius of a cell of the crack.
+namespace {
+// The process zone over the grid's cells: cells within reach (in cells) of
+// a cell of the crack.  Only crack cells within reach of rows [first_row,
+// end_row] mark a cell those rows' faces read.
+std::vector<unsigned char> process_zone(const Grid& g, int first_row, int end_row, const LatticeFrame& frame,
+                                        const CellSet& in_crack, double zone_radius) {
   std::vector<unsigned char> zone(g.cells(), 0);
   const int reach = static_cast<int>(std::floor(zone_radius / g.dx() + 1e-9));
   const double r2 = (reach + 1e-9) * (reach + 1e-9);
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    if (!in_crack[s]) continue;
-    const auto c = static_cast<std::ptrdiff_t>(s);
-    const int ci = g.i_of(c), cj = g.j_of(c);
+  for (const auto id : in_crack) {
+    const int ci = frame.i_of(id), cj = frame.j_of(id) - g.row0();
+    if (cj < first_row - reach || cj > end_row + reach) continue;
     for (int dj = -reach; dj <= reach; ++dj) {
       for (int di = -reach; di <= reach; ++di) {
         if (di * di + dj * dj > r2 || !g.inside(ci + di, cj + dj)) continue;
@@ -171,21 +179,42 @@ BoundaryMisorientation boundary_misorientation(const Grid& g, const std::vector<
       }
     }
   }
-  double zone_sum = 0.0, cracked_sum = 0.0;
-  for (std::size_t s = 0; s < g.cells(); ++s) {
-    const auto c = static_cast<std::ptrdiff_t>(s);
-    if (!zone[s] || !g.exists(c)) continue;
-    for (const std::ptrdiff_t n : {c + 1, c + g.stride()}) {  // each face once: right and up
-      const auto m = static_cast<std::size_t>(n);
-      if (!zone[m] || !g.exists(n) || grain[s] == grain[m]) continue;
-      const double mis = cubic_misorientation_deg(orientation_deg[static_cast<std::size_t>(grain[s])],
-                                                  orientation_deg[static_cast<std::size_t>(grain[m])]);
-      ++b.zone_faces;
-      zone_sum += mis;
-      if (cracked[s] && cracked[m]) {
-        ++b.cracked_faces;
-        cracked_sum += mis;
+  return zone;
+}
+}  // namespace
+
+std::vector<BoundaryFace> process_zone_faces(const Grid& g, int first_row, int end_row, const std::vector<int>& grain,
+                                             const std::vector<double>& orientation_deg, const LatticeFrame& frame,
+                                             const CellSet& cracked, const CellSet& in_crack, double zone_radius) {
+  std::vector<BoundaryFace> faces;
+  if (grain.empty()) return faces;
+  const std::vector<unsigned char> zone = process_zone(g, first_row, end_row, frame, in_crack, zone_radius);
+  for (int j = first_row; j < end_row; ++j) {
+    for (int i = 0; i < g.nx(); ++i) {
+      const auto c = g.index(i, j);
+      const auto s = static_cast<std::size_t>(c);
+      if (!zone[s] || !g.exists(c)) continue;
+      for (const std::ptrdiff_t n : {c + 1, c + g.stride()}) {  // each face once: right and up
+        const auto m = static_cast<std::size_t>(n);
+        if (!zone[m] || !g.exists(n) || grain[s] == grain[m]) continue;
+        const double mis = cubic_misorientation_deg(orientation_deg[static_cast<std::size_t>(grain[s])],
+                                                    orientation_deg[static_cast<std::size_t>(grain[m])]);
+        faces.push_back({mis, contains(cracked, frame.id(g, c)) && contains(cracked, frame.id(g, n))});
       }
+    }
+  }
+  return faces;
+}
+
+BoundaryMisorientation mean_misorientation(const std::vector<BoundaryFace>& faces) {
+  BoundaryMisorientation b;
+  double zone_sum = 0.0, cracked_sum = 0.0;
+  for (const auto& f : faces) {
+    ++b.zone_faces;
+    zone_sum += f.misorientation_deg;
+    if (f.cracked) {
+      ++b.cracked_faces;
+      cracked_sum += f.misorientation_deg;
     }
   }
   if (b.zone_faces) b.zone_mean = zone_sum / static_cast<double>(b.zone_faces);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -19,6 +20,20 @@ void get(std::istream& i, T& v) {
   i.read(reinterpret_cast<char*>(&v), sizeof(T));
 }
 
+// Arrays of plain numbers as the bytes the ranks exchange.
+template <class T>
+std::vector<std::uint8_t> bytes_of(const std::vector<T>& v) {
+  std::vector<std::uint8_t> b(v.size() * sizeof(T));
+  if (!v.empty()) std::memcpy(b.data(), v.data(), b.size());
+  return b;
+}
+template <class T>
+std::vector<T> values_of(const std::vector<std::uint8_t>& b) {
+  std::vector<T> v(b.size() / sizeof(T));
+  if (!v.empty()) std::memcpy(v.data(), b.data(), v.size() * sizeof(T));
+  return v;
+}
+
 // Alive bonds: the count changes exactly on the steps where bonds break, and
 // costs a popcount per 64 bonds, so the tracker looks at the damage field
 // on those steps only (docs/theory.md §10: initiation is a property of the
@@ -31,6 +46,23 @@ std::size_t alive_bonds(const Model& m) {
 }
 }  // namespace
 
+// The collectives of a split run, the process's own values on one process.
+std::int64_t CrackTracker::sum(std::int64_t mine) const {
+  return links_ ? links_->sum_all(mine) : mine;
+}
+
+template <class T>
+std::vector<T> CrackTracker::gather_to_root(const std::vector<T>& mine) const {
+  if (!links_) return mine;
+  return values_of<T>(links_->gather_to_root(bytes_of(mine)));
+}
+
+template <class T>
+std::vector<T> CrackTracker::broadcast_from_root(const std::vector<T>& there) const {
+  if (!links_) return there;
+  return values_of<T>(links_->broadcast_from_root(root_ ? bytes_of(there) : std::vector<std::uint8_t>{}));
+}
+
 // The initial damage zone of theory.md §10: points cracked at t = 0, or within dx
 // of a notch surface.  A pre-crack is read as a notch of zero width whose
 // two faces are the segment, so points within dx of a pre-crack segment
@@ -38,83 +70,90 @@ std::size_t alive_bonds(const Model& m) {
 // damage index starts just under the threshold (about 0.39 at m = 3), and a
 // few bonds breaking near the free edge would otherwise count as an
 // initiation at the crack mouth instead of at its tip.
-CrackTracker::CrackTracker(const Model& m, double threshold) : threshold_(threshold), lattice_(m) {
-  refresh(m);
-  alive_seen_ = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(alive_bonds(m))));
-  if (!lattice_.here()) return;
-  const Grid& g = lattice_.grid();
-  const std::vector<std::ptrdiff_t>& points = lattice_.points();
-  const double reach = g.dx() * (1.0 + 1e-9);
-  initial_zone_.assign(g.cells(), 0);
-  for (auto c : points) {
-    const Vec2 p = g.position(c);
-    bool zone = cracked_[c] || m.body.distance_to_cutouts(p) <= reach;
-    for (const auto& crack : m.body.cracks()) zone = zone || distance_to_segment(p, crack.from, crack.to) <= reach;
-    if (zone) initial_zone_[c] = 1;
-  }
-  // Cells within 1.5 dx (the 8 neighbours) of a point of the zone, whatever
-  // the damage of that point: a crack that starts there (at the corner of
-  // a square notch, say) is connected to the notch from its first step.
-  near_zone_.assign(g.cells(), 0);
-  for (auto c : points) {
-    if (!initial_zone_[c]) continue;
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const auto n = c + di + dj * g.stride();
-        if (g.exists(n)) near_zone_[n] = 1;
-      }
-    }
-  }
+CrackTracker::CrackTracker(const Model& m, double threshold)
+    : threshold_(threshold),
+      frame_(LatticeFrame::of(m.grid, m.subdomain.total_rows)),
+      links_(m.subdomain.split() ? m.links : nullptr),
+      root_(!links_ || links_->rank == 0) {
   for (const auto& crack : m.body.cracks()) origins_.push_back(crack.to);
   for (const auto& cut : m.body.cutouts()) origins_.push_back(cut.shape->root());
+  const Grid& g = m.grid;
+  const double reach = g.dx() * (1.0 + 1e-9);
+  const CellSet cracked = cracked_here(m);
   // Anchors: a point of the zone belongs to the pre-crack or cut-out it
   // lies at (roots in the order of origins_), and so does a point within
   // 1.5 dx of a root.  Cracks touching two anchors' roots have linked.
-  anchor_.assign(g.cells(), -1);
+  CellAnchors anchors;
   const std::size_t ncracks = m.body.cracks().size();
-  for (auto c : points) {
+  for (auto c : m.points) {
     const Vec2 p = g.position(c);
-    for (std::size_t r = 0; r < origins_.size() && anchor_[c] < 0; ++r) {
+    const std::int64_t id = frame_.id(g, c);
+    bool zone = contains(cracked, id) || m.body.distance_to_cutouts(p) <= reach;
+    for (const auto& crack : m.body.cracks()) zone = zone || distance_to_segment(p, crack.from, crack.to) <= reach;
+    if (zone) zone_mine_.push_back(id);
+    for (std::size_t r = 0; r < origins_.size(); ++r) {
       const bool at_feature =
-          initial_zone_[c] &&
-          (r < ncracks ? distance_to_segment(p, m.body.cracks()[r].from, m.body.cracks()[r].to) <= reach
-                       : m.body.cutouts()[r - ncracks].shape->distance_to_boundary(p) <= reach);
-      if (at_feature || norm(p - origins_[r]) <= 1.5 * g.dx()) anchor_[c] = static_cast<int>(r);
-    }
-  }
-}
-
-void CrackTracker::refresh(const Model& m) {
-  const auto phi = m.damage_index();
-  std::vector<unsigned char> mine(m.grid.cells(), 0);
-  for (auto c : m.points) mine[c] = phi[c] >= threshold_;
-  cracked_ = lattice_.per_cell(std::move(mine));
-}
-
-void CrackTracker::find_initiation(double t) {
-  if (initiated_) return;
-  if (lattice_.here()) {
-    const Grid& g = lattice_.grid();
-    for (auto c : lattice_.points()) {
-      if (cracked_[c] && !initial_zone_[c] && g.kind(c) == PointKind::Material) {
-        first_point_ = g.position(c);
-        initiation_time_ = t;
+          zone && (r < ncracks ? distance_to_segment(p, m.body.cracks()[r].from, m.body.cracks()[r].to) <= reach
+                               : m.body.cutouts()[r - ncracks].shape->distance_to_boundary(p) <= reach);
+      if (at_feature || norm(p - origins_[r]) <= 1.5 * g.dx()) {
+        anchors.cells.push_back(id);
+        anchors.root.push_back(static_cast<int>(r));
         break;
       }
     }
   }
-  initiated_ = lattice_.agree(initiation_time_ >= 0);
+  alive_seen_ = static_cast<std::size_t>(sum(static_cast<std::int64_t>(alive_bonds(m))));
+  zone_ = gather_to_root(zone_mine_);
+  anchors_.cells = gather_to_root(anchors.cells);
+  anchors_.root = gather_to_root(anchors.root);
+  // Cells within 1.5 dx (the 8 neighbours) of a point of the zone, whatever
+  // the damage of that point: a crack that starts there (at the corner of
+  // a square notch, say) is connected to the notch from its first step.
+  if (root_) near_zone_ = with_neighbours(frame_, zone_);
+}
+
+CellSet CrackTracker::cracked_here(const Model& m) const {
+  const auto phi = m.damage_index();
+  CellSet mine;
+  for (auto c : m.points) {
+    if (phi[c] >= threshold_) mine.push_back(frame_.id(m.grid, c));
+  }
+  return mine;
+}
+
+void CrackTracker::gather_cracked(const Model& m) {
+  cracked_ = gather_to_root(cracked_here(m));
+}
+
+void CrackTracker::find_initiation(const Model& m, const CellSet& mine, double t) {
+  if (initiated_) return;
+  std::int64_t first = -1;
+  for (const auto id : mine) {
+    const auto c = m.grid.index(frame_.i_of(id), frame_.j_of(id) - m.grid.row0());
+    if (!contains(zone_mine_, id) && m.grid.kind(c) == PointKind::Material) {
+      first = id;
+      break;
+    }
+  }
+  // The lowest id over the ranks (exact: ids are far below 2^53).
+  if (links_) {
+    const double lowest = -links_->max_all(first >= 0 ? -static_cast<double>(first) : -HUGE_VAL);
+    first = std::isfinite(lowest) ? static_cast<std::int64_t>(lowest) : -1;
+  }
+  if (first < 0) return;
+  first_point_ = frame_.position(first);
+  initiation_time_ = t;
+  initiated_ = true;
 }
 
 void CrackTracker::watch(const Model& m, double t) {
   if (t > last_time_) step_ = t - last_time_;
   last_time_ = t;
   if (initiated_) return;  // the samples follow the crack from here
-  const auto alive = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(alive_bonds(m))));
+  const auto alive = static_cast<std::size_t>(sum(static_cast<std::int64_t>(alive_bonds(m))));
   if (alive == alive_seen_) return;
   alive_seen_ = alive;
-  refresh(m);
-  find_initiation(t);
+  find_initiation(m, cracked_here(m), t);
 }
 
 // The points lengths are measured from: the roots, or without notch and
@@ -132,65 +171,61 @@ std::vector<Vec2> CrackTracker::measured_from() const {
 // points of a pre-crack's mouth would add its length (0.4 mm in s43) from
 // the first step on.
 CrackTracker::Connected CrackTracker::connected_crack(const Model& m) const {
-  const Grid& g = lattice_.grid();
-  const std::vector<std::ptrdiff_t>& points = lattice_.points();
   const std::vector<Vec2> roots = measured_from();
+  const double dx = frame_.dx;
   Connected out;
-  out.cells.assign(g.cells(), 0);
   out.tip = {std::nan(""), std::nan("")};
-  std::vector<unsigned char>& seen = out.cells;
-  std::vector<std::ptrdiff_t> stack;
-  for (auto c : points) {
-    if (!cracked_[c]) continue;
-    bool seed = near_zone_[c];
-    for (const auto& r : roots) seed = seed || norm(g.position(c) - r) <= 1.5 * g.dx();
+  std::vector<unsigned char> seen(cracked_.size(), 0);
+  std::vector<std::size_t> stack;
+  for (std::size_t k = 0; k < cracked_.size(); ++k) {
+    bool seed = contains(near_zone_, cracked_[k]);
+    for (const auto& r : roots) seed = seed || norm(frame_.position(cracked_[k]) - r) <= 1.5 * dx;
     if (seed) {
-      seen[c] = 1;
-      stack.push_back(c);
+      seen[k] = 1;
+      stack.push_back(k);
     }
   }
   if (stack.empty() && origins_.empty()) {
-    for (auto c : points) {
-      if (cracked_[c] && norm(g.position(c) - first_point_) < 0.5 * g.dx()) {
-        seen[c] = 1;
-        stack.push_back(c);
+    for (std::size_t k = 0; k < cracked_.size(); ++k) {
+      if (norm(frame_.position(cracked_[k]) - first_point_) < 0.5 * dx) {
+        seen[k] = 1;
+        stack.push_back(k);
       }
     }
   }
   const Shape& outer = m.body.outer();
   while (!stack.empty()) {
-    const auto c = stack.back();
+    const auto k = stack.back();
     stack.pop_back();
-    const Vec2 p = g.position(c);
-    if (!initial_zone_[c]) {
+    const Vec2 p = frame_.position(cracked_[k]);
+    if (!contains(zone_, cracked_[k])) {
       double d = std::numeric_limits<double>::infinity();
       for (const auto& r : roots) d = std::min(d, norm(p - r));
       if (d > out.length) {
         out.length = d;
         out.tip = p;
       }
-      if (outer.distance_to_boundary(p) <= 1.5 * g.dx()) out.reached_boundary = true;
+      if (outer.distance_to_boundary(p) <= 1.5 * dx) out.reached_boundary = true;
     }
-    for (int dj = -1; dj <= 1; ++dj) {
-      for (int di = -1; di <= 1; ++di) {
-        const auto n = c + di + dj * g.stride();
-        if ((di || dj) && !seen[n] && g.exists(n) && cracked_[n]) {
-          seen[n] = 1;
-          stack.push_back(n);
-        }
+    frame_.for_each_neighbour(cracked_[k], [&](std::int64_t n) {
+      const auto at = find_cell(cracked_, n);
+      if (at >= 0 && !seen[static_cast<std::size_t>(at)]) {
+        seen[static_cast<std::size_t>(at)] = 1;
+        stack.push_back(static_cast<std::size_t>(at));
       }
-    }
+    });
   }
   // Only the connected points outside the zone are the crack.
-  for (std::size_t c = 0; c < seen.size(); ++c) seen[c] = seen[c] && !initial_zone_[c];
+  for (std::size_t k = 0; k < cracked_.size(); ++k) {
+    if (seen[k] && !contains(zone_, cracked_[k])) out.cells.push_back(cracked_[k]);
+  }
   return out;
 }
 
 // Link-up and separate pieces on this sample (crack_analysis.hpp).
 void CrackTracker::observe_pieces(double t) {
-  const Grid& g = lattice_.grid();
-  const CrackPieces pieces = crack_pieces(g, cracked_);
-  const auto roots = roots_of_pieces(g, pieces, anchor_);
+  const CrackPieces pieces = crack_pieces(frame_, cracked_);
+  const auto roots = roots_of_pieces(frame_, cracked_, pieces, anchors_);
   if (link_time_ < 0 && cracks_linked(roots)) {
     link_time_ = t;
     if (!rows_.empty() && rows_.back().time >= initiation_time_) {
@@ -201,14 +236,15 @@ void CrackTracker::observe_pieces(double t) {
       pre_link_length_ = 0.0;
     }
   }
-  separate_ = separate_pieces(g, pieces, roots, near_zone_, 2.0 * g.dx());
+  separate_ = separate_pieces(frame_, cracked_, pieces, roots, near_zone_, 2.0 * frame_.dx);
 }
 
 void CrackTracker::observe(const Model& m, double t) {
-  refresh(m);
-  find_initiation(t);
-  if (!lattice_.here()) return;
-  if (initiation_time_ < 0) {
+  // Before initiation a sample needs no more than each rank's own cells.
+  if (!initiated_) find_initiation(m, cracked_here(m), t);
+  if (initiated_) gather_cracked(m);
+  if (!root_) return;
+  if (!initiated_) {
     rows_.push_back({t, 0.0, std::nan(""), std::nan("")});
     return;
   }
@@ -223,24 +259,48 @@ void CrackTracker::observe(const Model& m, double t) {
 
 Centreline CrackTracker::centreline(const Model& m) {
   if (!initiated_) return {};
-  refresh(m);
-  if (!lattice_.here()) return {};
-  return crack_centreline(lattice_.grid(), connected_crack(m).cells);
+  gather_cracked(m);
+  if (!root_) return {};
+  return crack_centreline(frame_, connected_crack(m).cells);
+}
+
+// The grain-boundary faces in the crack's process zone: each rank finds
+// those of its own rows, from the crack and the cracked cells rank 0 sends
+// every rank, and rank 0 adds them up in rank order, which is the order of
+// one process.
+BoundaryMisorientation CrackTracker::process_zone_misorientation(const Model& m, const CellSet& in_crack) const {
+  const CellSet cracked = broadcast_from_root(cracked_);
+  const CellSet crack = broadcast_from_root(in_crack);
+  const std::vector<BoundaryFace> mine =
+      process_zone_faces(m.grid, m.subdomain.first_local(), m.subdomain.end_local(), m.grain, m.orientation_deg, frame_,
+                         cracked, crack, m.context.horizon);
+  std::vector<double> angle;
+  std::vector<std::uint8_t> along;
+  for (const auto& f : mine) {
+    angle.push_back(f.misorientation_deg);
+    along.push_back(f.cracked ? 1 : 0);
+  }
+  angle = gather_to_root(angle);
+  along = gather_to_root(along);
+  std::vector<BoundaryFace> all(angle.size());
+  for (std::size_t k = 0; k < all.size(); ++k) all[k] = {angle[k], along[k] != 0};
+  return mean_misorientation(all);
 }
 
 void CrackTracker::fill(CrackSummary& s, const Model& m) {
   // Each bond is seen from both ends, each end on the rank that owns it.
   std::size_t broken = 0, inter = 0;
   m.broken_bond_counts(broken, inter);
-  broken = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(broken)));
-  inter = static_cast<std::size_t>(lattice_.sum(static_cast<std::int64_t>(inter)));
-  std::vector<int> gathered_grains;
+  broken = static_cast<std::size_t>(sum(static_cast<std::int64_t>(broken)));
+  inter = static_cast<std::size_t>(sum(static_cast<std::int64_t>(inter)));
+  Connected crack;
+  BoundaryMisorientation b;
   if (initiated_) {
-    refresh(m);
-    if (m.subdomain.split() && !m.grain.empty()) gathered_grains = lattice_.per_cell(m.grain);
+    gather_cracked(m);
+    if (root_) crack = connected_crack(m);
+    if (!m.grain.empty()) b = process_zone_misorientation(m, crack.cells);
   }
-  const std::vector<int>& grain = m.subdomain.split() ? gathered_grains : m.grain;
-  if (!lattice_.here()) return;
+  if (!root_) return;
   s.initiated = initiation_time_ >= 0;
   s.initiation_time = initiation_time_;
   if (!rows_.empty()) {
@@ -272,19 +332,21 @@ void CrackTracker::fill(CrackSummary& s, const Model& m) {
   s.link_up_time = link_time_;
   s.separate_pieces = separate_.count;
   if (s.initiated) {
-    const Connected crack = connected_crack(m);
-    const Centreline line = crack_centreline(lattice_.grid(), crack.cells);
+    const Centreline line = crack_centreline(frame_, crack.cells);
     const std::vector<Vec2> roots = measured_from();
     double ref = 0.0;
     for (const auto& r : roots) ref += line.rows_along_y ? r.x : r.y;
     s.path_deviation = centreline_deviation(line, ref / static_cast<double>(roots.size()));
-    const auto b =
-        boundary_misorientation(lattice_.grid(), grain, m.orientation_deg, cracked_, crack.cells, m.context.horizon);
     if (b.zone_faces) s.boundary_misorientation_zone = b.zone_mean;
     if (b.cracked_faces) s.boundary_misorientation_cracked = b.cracked_mean;
   }
   s.broken_bonds = broken / 2;  // each bond is seen from both ends
   s.intergranular_fraction = broken ? static_cast<double>(inter) / static_cast<double>(broken) : 0.0;
+}
+
+void CrackTracker::agree_after_load() {
+  const bool here = initiation_time_ >= 0;
+  initiated_ = links_ ? links_->max_all(here ? 1.0 : 0.0) > 0.0 : here;
 }
 
 void CrackTracker::save(std::ostream& out) const {

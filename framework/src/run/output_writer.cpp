@@ -11,6 +11,7 @@
 #include "pdsim/output/field_picture.hpp"
 #include "pdsim/output/probes.hpp"
 #include "pdsim/run/crack_tracker.hpp"
+#include "pdsim/run/gathered_lattice.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {

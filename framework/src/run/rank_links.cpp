@@ -16,6 +16,7 @@ std::shared_ptr<const RankLinks> job_rank_links() {
   l->max_all = ranks::max_all;
   l->sum_all = ranks::sum_all;
   l->gather_to_root = ranks::gather_to_root;
+  l->broadcast_from_root = ranks::broadcast_from_root;
   l->exchange = ranks::exchange;
   return l;
 }

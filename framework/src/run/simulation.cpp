@@ -236,9 +236,7 @@ void Simulation::write_dynamic_outputs() {
     }
   }
   if (!output_->draws_damage(*model_)) return;
-  std::unique_ptr<GatheredLattice> own;
-  if (!crack_) own = std::make_unique<GatheredLattice>(*model_);
-  const GatheredLattice& whole = crack_ ? crack_->lattice() : *own;
+  const GatheredLattice whole(*model_);
   const std::vector<double> phi = whole.per_cell(model_->damage_index());
   if (root())
     output_->write_damage_picture(whole, phi, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");

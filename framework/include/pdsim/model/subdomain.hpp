@@ -23,6 +23,8 @@ struct RankLinks {
   std::function<std::int64_t(std::int64_t)> sum_all;
   // Every rank's bytes in rank order on rank 0, empty on the others.
   std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)> gather_to_root;
+  // Rank 0's bytes on every rank (the others' argument is ignored).
+  std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)> broadcast_from_root;
   // Sends to rank `to`, receives from rank `from` (-1: none).
   std::function<void(int to, const std::vector<double>& send, int from, std::vector<double>& receive)> exchange;
 };

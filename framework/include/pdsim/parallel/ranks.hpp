@@ -42,6 +42,9 @@ std::int64_t sum_all(std::int64_t mine);
 // metrics, the damage picture); at most 2^31 - 1 bytes in all (MPI's int
 // counts).
 std::vector<std::uint8_t> gather_to_root(const std::vector<std::uint8_t>& mine);
+// Rank 0's bytes on every rank; the others' argument is ignored.  The same
+// limit.
+std::vector<std::uint8_t> broadcast_from_root(const std::vector<std::uint8_t>& root_bytes);
 // Sends `send` to rank `to` and receives from rank `from` into `receive`
 // (sized by the caller); a rank of -1 sends or receives nothing.
 void exchange(int to, const std::vector<double>& send, int from, std::vector<double>& receive);

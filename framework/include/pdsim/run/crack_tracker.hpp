@@ -18,16 +18,20 @@
 //   boundaries in the process zone: crack_analysis.hpp.
 // Initiation is found on the step it happens (watch); the length, the
 // boundary and the link-up are sampled (observe, the rows of crack.csv).
-// On several ranks the metrics read the cracked flags of the whole lattice
-// on rank 0 (gathered_lattice.hpp): every rank calls every method, in the
-// same order; the rows, the centreline and the crack figures of fill are
-// rank 0's, and every rank knows whether the crack has initiated.
+// On several ranks (docs/mpi.md "Damage over ranks") every rank calls every
+// method, in the same order.  Each rank finds initiation among its own
+// points, and the ranks agree on the first in row-major order.  For the
+// rest, rank 0 holds sparse sets of cells: the initial zone and the anchors
+// (sent once), and at each sample the cracked cells the ranks send it.
+// No process holds a per-cell array of the whole lattice.  The rows, the
+// centreline and the crack figures of fill are rank 0's; every rank knows
+// whether and when the crack initiated.
 #include <iosfwd>
+#include <memory>
 #include <vector>
 
 #include "pdsim/model/model.hpp"
 #include "pdsim/run/crack_analysis.hpp"
-#include "pdsim/run/gathered_lattice.hpp"
 #include "pdsim/run/run_summary.hpp"
 
 namespace pdsim {
@@ -50,26 +54,27 @@ class CrackTracker {
   Centreline centreline(const Model& model);
   const std::vector<CrackRow>& rows() const { return rows_; }
   const std::vector<Vec2>& origins() const { return origins_; }
-  // The lattice the metrics read (the whole one, on rank 0).
-  const GatheredLattice& lattice() const { return lattice_; }
 
   void save(std::ostream& out) const;
   void load(std::istream& in);
-  // After every rank loaded its checkpoint: whether the crack has
-  // initiated, which rank 0 alone knows (collective).
-  void agree_after_load() { initiated_ = lattice_.agree(initiation_time_ >= 0); }
+  // After every rank loaded its checkpoint: the ranks agree on whether the
+  // crack has initiated (collective).
+  void agree_after_load();
 
  private:
   double threshold_;
-  GatheredLattice lattice_;
-  // Per cell of the lattice: the damage reaches the threshold, when last
-  // looked at (refresh).
-  std::vector<unsigned char> cracked_;
-  bool initiated_ = false;                   // known on every rank
-  std::vector<unsigned char> initial_zone_;  // per cell
-  std::vector<unsigned char> near_zone_;     // per cell: within 1.5 dx of the zone
+  LatticeFrame frame_;
+  std::shared_ptr<const RankLinks> links_;  // null: one process
+  bool root_ = true;                        // this process evaluates the metrics
+  bool initiated_ = false;                  // known on every rank
+  // The initial damage zone: this rank's cells of it, and on the process
+  // that evaluates the metrics all of them, the cells within 1.5 dx of them
+  // and the anchors.
+  CellSet zone_mine_, zone_, near_zone_;
+  CellAnchors anchors_;
+  // The cracked cells of the whole lattice at the last sample (there).
+  CellSet cracked_;
   std::vector<Vec2> origins_;
-  std::vector<int> anchor_;  // per cell: the root whose notch or tip it lies at (-1: none)
   std::vector<CrackRow> rows_;
   double initiation_time_ = -1.0;
   double boundary_time_ = -1.0;
@@ -81,20 +86,31 @@ class CrackTracker {
   double link_time_ = -1.0;                              // first sample with cracks from two roots joined
   double pre_link_time_ = -1.0, pre_link_length_ = 0.0;  // the sample before it
   SeparatePieces separate_{};                            // at the last sample
-  // Reads the model's damage into cracked_ (collective).
-  void refresh(const Model& model);
-  // Looks for initiation in cracked_, and tells every rank whether the
-  // crack has initiated (collective).
-  void find_initiation(double t);
-  // The connected crack of theory.md §14: per cell, 1 for a cracked point
-  // connected to a root or to the initial zone; its length and tip.
+  // This rank's cracked cells now.
+  CellSet cracked_here(const Model& model) const;
+  // The whole lattice's cracked cells into cracked_, there (collective).
+  void gather_cracked(const Model& model);
+  // Looks for initiation among this rank's cracked cells; the ranks agree
+  // on the first (collective).
+  void find_initiation(const Model& model, const CellSet& mine, double t);
+  // The connected crack of theory.md §14: the cracked cells connected to a
+  // root or to the initial zone, outside it; its length and tip.
   struct Connected {
-    std::vector<unsigned char> cells;
+    CellSet cells;
     double length = 0.0;
     Vec2 tip{};
     bool reached_boundary = false;
   };
   Connected connected_crack(const Model& model) const;
+  // The grain boundaries in the crack's process zone, on rank 0
+  // (collective).
+  BoundaryMisorientation process_zone_misorientation(const Model& model, const CellSet& in_crack) const;
+  // The collectives of a split run; on one process the process's own values.
+  std::int64_t sum(std::int64_t mine) const;
+  template <class T>
+  std::vector<T> gather_to_root(const std::vector<T>& mine) const;
+  template <class T>
+  std::vector<T> broadcast_from_root(const std::vector<T>& there) const;
   std::vector<Vec2> measured_from() const;
   void observe_pieces(double t);
 };

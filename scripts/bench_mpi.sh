@@ -39,18 +39,23 @@ run_case() {  # run_case NP TAG
     /usr/bin/time -f 'peak_rss_kb %M' "$pdsim" run "${case_args[@]}" --threads 1 --out "$out" --overwrite \
       >"$out.log" 2>&1 || { cat "$out.log" >&2; exit 1; }
   else
-    mpirun --oversubscribe -np "$np" /usr/bin/time -f 'peak_rss_kb %M' "$pdsim" run "${case_args[@]}" --threads 1 \
-      --out "$out" --overwrite >"$out.log" 2>&1 || { cat "$out.log" >&2; exit 1; }
+    # Each rank's peak resident set, labelled with its rank (OpenMPI's
+    # OMPI_COMM_WORLD_RANK), so that rank 0's share shows.
+    # shellcheck disable=SC2016
+    mpirun --oversubscribe -np "$np" bash -c \
+      'exec /usr/bin/time -f "peak_rss_kb %M rank $OMPI_COMM_WORLD_RANK" "$@"' rss "$pdsim" run "${case_args[@]}" \
+      --threads 1 --out "$out" --overwrite >"$out.log" 2>&1 || { cat "$out.log" >&2; exit 1; }
   fi
   python3 - "$out/summary.json" "$out.log" "$np" <<'PY'
 import json, re, sys
 d = json.load(open(sys.argv[1]))
-rss = [int(x) / 1024 for x in re.findall(r"peak_rss_kb (\d+)", open(sys.argv[2]).read())]
+found = re.findall(r"peak_rss_kb (\d+)(?: rank (\d+))?", open(sys.argv[2]).read())
+rss = [int(kb) / 1024 for kb, _ in sorted(found, key=lambda f: int(f[1] or 0))]  # rank order
 loop = d["wall_seconds"] - d["setup_seconds"]
 sub = d.get("subdomains", {})
 print(f"bench_mpi: {sys.argv[3]} rank(s): {d['points']} points, {d['bonds']} bonds, set-up {d['setup_seconds']:.2f} s, "
       f"loop {loop:.2f} s, force {d['force_seconds']:.2f} s ({d['bond_visits_per_second'] / 1e6:.0f} M visits/s), "
-      f"peak RSS per rank {', '.join(f'{r:.0f}' for r in rss)} MB, ghost fraction {sub.get('ghost_fraction', 0)}, "
+      f"peak RSS per rank (rank order) {', '.join(f'{r:.0f}' for r in rss)} MB, ghost fraction {sub.get('ghost_fraction', 0)}, "
       f"halo {sub.get('halo_bytes_per_step', 0) / 1e3:.0f} kB/step, max damage {d['max_damage']:.4g}")
 print(f"RESULT {loop} {d['force_seconds']} {max(rss)}")
 PY

@@ -112,13 +112,22 @@ struct Force {
   const Stencil& st;
   Constants c;
   // Per offset (bond_traversal.hpp, prepare_offset): A / |xi|, |xi|^2 and
-  // the two-sided form's factors.
-  double A_il = 0.0, len2 = 0.0;
+  // the two-sided form's factors; in a deep segment also the products of
+  // the offset's channels that lead the force's two terms, A g / |xi| (A g
+  // linearised) and B k: the same roundings as per bond, the products being
+  // the first ones made.
+  double A_il = 0.0, len2 = 0.0, Ag = 0.0, Bk = 0.0;
   OffsetTrig trig;
-  void at_offset(const BondGeometry& g) {
+  template <class Bond>
+  void at_offset(const Bond& b) {
+    const BondGeometry& g = b.g;
     A_il = c.A * g.il;
     len2 = g.len * g.len;
     trig = {g.w * g.il, st.cos2[g.o], st.sin2[g.o]};
+    if constexpr (Bond::kDeep) {
+      Ag = (Linear ? c.A : A_il) * b.template ch<Channel::Dilatation>(0);
+      Bk = c.B * b.template ch<Channel::Stiffness>(0);
+    }
   }
   template <class Bond>
   [[gnu::always_inline]] auto state(const Bond& b, int i) const {
@@ -127,13 +136,23 @@ struct Force {
   template <class Bond, class Kin>
   [[gnu::always_inline]] std::array<double, 2> operator()(const Bond& b, int i, Kin k) const {
     const DilatationFactors dil = dilatation_factors < Moment && !Bond::kDeep > (f, b, i, trig);
-    const double kb = b.template ch<Channel::Stiffness>(i);
-    if constexpr (Linear) {
-      const double t = c.A * dil.coef * dil.sum + c.B * kb * linear_extension(b, i);
-      return {t * b.g.nx, t * b.g.ny};
+    if constexpr (Bond::kDeep) {
+      if constexpr (Linear) {
+        const double t = Ag * dil.sum + Bk * linear_extension(b, i);
+        return {t * b.g.nx, t * b.g.ny};
+      } else {
+        const double t = (Ag * (len2 + k.dot) * k.inv_y * dil.sum + Bk * k.ext) * k.inv_y;
+        return {t * k.yx, t * k.yy};
+      }
     } else {
-      const double t = (A_il * dil.coef * (len2 + k.dot) * k.inv_y * dil.sum + c.B * kb * k.ext) * k.inv_y;
-      return {t * k.yx, t * k.yy};
+      const double kb = b.template ch<Channel::Stiffness>(i);
+      if constexpr (Linear) {
+        const double t = c.A * dil.coef * dil.sum + c.B * kb * linear_extension(b, i);
+        return {t * b.g.nx, t * b.g.ny};
+      } else {
+        const double t = (A_il * dil.coef * (len2 + k.dot) * k.inv_y * dil.sum + c.B * kb * k.ext) * k.inv_y;
+        return {t * k.yx, t * k.yy};
+      }
     }
   }
   void finish(std::ptrdiff_t cell, const std::array<double, 2>& s) const { write_force(f, cell, s); }
@@ -221,8 +240,9 @@ struct Rows {
 
 template <bool Linear>
 void run_force(const KernelArgs& a, Block block, Constants c) {
-  if (a.fields.htheta[0]) return for_bonds(a, block, Force<Linear, true>{a.fields, a.bonds.stencil, c, 0.0, 0.0, {}});
-  for_bonds(a, block, Force<Linear, false>{a.fields, a.bonds.stencil, c, 0.0, 0.0, {}});
+  if (a.fields.htheta[0])
+    return for_bonds(a, block, Force<Linear, true>{a.fields, a.bonds.stencil, c, 0.0, 0.0, 0.0, 0.0, {}});
+  for_bonds(a, block, Force<Linear, false>{a.fields, a.bonds.stencil, c, 0.0, 0.0, 0.0, 0.0, {}});
 }
 
 }  // namespace

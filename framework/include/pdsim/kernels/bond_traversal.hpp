@@ -160,11 +160,13 @@ template <class Term, class Bond>
 
 // A term's constants that depend only on the reference bond (products of
 // its geometry and the term's own constants) are made once per stencil
-// offset by its at_offset(g), where it has one: written into the bond loop
-// they sit under the live mask, and GCC then computes them per bond.
-template <class Term>
-[[gnu::always_inline]] inline void prepare_offset(Term& term, const BondGeometry& g) {
-  if constexpr (requires { term.at_offset(g); }) term.at_offset(g);
+// offset by its at_offset(bonds), given the offset's bonds (StencilBonds or
+// a ListBond), where it has one: written into the bond loop they sit under
+// the live mask, and GCC then computes them per bond.  In a deep segment
+// the channels are the offset's too (b.ch<C>(0)).
+template <class Term, class Bond>
+[[gnu::always_inline]] inline void prepare_offset(Term& term, const Bond& b) {
+  if constexpr (requires { term.at_offset(b); }) term.at_offset(b);
 }
 
 // acc[q][i] += r[q] for a live bond, unrolled over q: a loop over the sums
@@ -215,7 +217,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
                                uyk,
                                uxk + lin,
                                uyk + lin};
-    prepare_offset(term, b.g);
+    prepare_offset(term, b);
     // The stiffness is read only where it tells whether a bond exists
     // (bond_on): a pass that reads no stiffness may hold none (a pieced
     // segment expands only the channels a pass reads).
@@ -247,11 +249,23 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
           // An any-broke flag, and the rare offsets where a bond broke
           // walked again to record which.
           long long any = 0;  // as wide as a double: an int would pair two vectors of doubles per iteration
-#pragma omp simd reduction(| : any)
-          for (int i = first; i < last; ++i) {
+          const auto bond = [&](int i) __attribute__((always_inline)) {
             const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
             any |= static_cast<long long>(al & brk);
             accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
+          };
+          if constexpr (Deep) {
+            // GCC's own vectoriser, told the bonds are independent, keeps
+            // the flag in a register; under `omp simd reduction` it kept it
+            // on the stack (a store and a load per 8 bonds), and the
+            // state-based force with damage of a single crystal ran 6 %
+            // slower.  In shallow segments the reduction is the faster form
+            // (docs/performance.md).
+#pragma GCC ivdep
+            for (int i = first; i < last; ++i) bond(i);
+          } else {
+#pragma omp simd reduction(| : any)
+            for (int i = first; i < last; ++i) bond(i);
           }
           if (!any) return false;
           for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
@@ -283,7 +297,7 @@ void list_points(const KernelArgs& a, Block block, const Term& shared_term) {
     list_loop(l, p, [&](std::ptrdiff_t k, std::ptrdiff_t j, std::size_t q, bool on) {
       const ListBond b{
           list_geometry(l, q), a.bonds, q, k, j, a.fields.ux[j] - a.fields.ux[k], a.fields.uy[j] - a.fields.uy[k]};
-      prepare_offset(term, b.g);
+      prepare_offset(term, b);
       const auto kin = term_state(term, b, 0);
       if constexpr (kTermBreaks<Term>) {
         if (a.damage && on && typename Term::Breaks{}(b, 0, kin)) {

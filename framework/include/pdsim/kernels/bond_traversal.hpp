@@ -278,7 +278,14 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
     return false;
   };
-  segment_loop<Deep, Bits, kTermReads<Term>>(a.bonds, s, a.alive, offset_pass);
+  // A force term evaluated without its damage test (a.damage false) reads no
+  // critical extension: a pieced segment then expands one channel less.
+  constexpr unsigned kReads = kTermReads<Term>;
+  constexpr unsigned kReadsWithoutTest = kReads & ~channel_bit(Channel::CriticalExtension);
+  if (kTermBreaks<Term> && !damage && kReadsWithoutTest != kReads)
+    segment_loop<Deep, Bits, kReadsWithoutTest>(a.bonds, s, a.alive, offset_pass);
+  else
+    segment_loop<Deep, Bits, kReads>(a.bonds, s, a.alive, offset_pass);
   for (int i = 0; i < s.length; ++i) {
     std::array<double, N> sums;
     for (std::size_t q = 0; q < N; ++q) sums[q] = acc[q][i];

@@ -12,7 +12,11 @@
 #   - a bb_isotropic plate with a notch at its bottom edge, pulled until a
 #     crack runs up from the notch;
 #   - a plate with a pre-crack from its bottom edge, pulled until it grows;
-#   - the notched plate with the neighbour_list kernel.
+#   - the notched plate with the neighbour_list kernel;
+#   - a strip 10 points wide and 800 rows tall with a pre-crack half across:
+#     its 800 rows are drawn on 700 pixel rows, so the picture samples the
+#     rows, and the ranks' bands each give the pixel rows over them
+#     (docs/mpi.md "Damage over ranks").
 # Every crack must grow (crack.csv holds a non-zero length), so that the
 # metrics compared are those of a crack.  same_run.py compares.
 #   split_damage_test.sh PDSIM MPIRUN NP PYTHON3 SOURCE_DIR
@@ -30,6 +34,9 @@ printf '\n[[body.cutout]]\nshape = "semicircle"\ncenter = [0.01, 0.0]\nsize = 2.
 printf '\n[[crack]]\nfrom = [0.01, 0.0]\nto = [0.01, 0.004]\n' >crack.txt
 sed -e '/^\[material\]/e cat notch.txt' plate.toml >notched.toml
 sed -e '/^\[material\]/e cat crack.txt' plate.toml >cracked.toml
+sed -e 's/spacing = 0.5e-3/spacing = 2.5e-5/' -e 's/max = \[0.02, 0.01\]/max = [0.00025, 0.02]/' plate.toml >strip.toml
+printf '\n[[crack]]\nfrom = [0.0, 0.0101]\nto = [0.00015, 0.0101]\n' >strip_crack.txt
+sed -i -e '/^\[material\]/e cat strip_crack.txt' strip.toml
 
 # The crack must have grown: some row of crack.csv with a length above 0.
 crack_grew() {
@@ -47,4 +54,11 @@ check bb_cubic_crystal crystal.toml --set material.type=bb_cubic --set lattice.s
 check notch notched.toml --set solver.steps=200 --set output.every=50
 check precracked cracked.toml --set solver.steps=200 --set output.every=50
 check notch_neighbour_list notched.toml --set lattice.kernel=neighbour_list --set solver.steps=200 --set output.every=50
+# The strip's crack need not grow: its picture is what is compared.
+picture_drawn() {
+  [ -f "one_$1/damage.png" ] || fail "$1: one process drew no damage.png"
+  ! grep -q '"max_damage": 0.0,' "one_$1/summary.json" || fail "$1: no damage in one process; the picture shows none"
+}
+check_one_run=picture_drawn
+check sampled_strip strip.toml --set solver.steps=100 --set output.every=100
 echo "PASS: damage on $np ranks"

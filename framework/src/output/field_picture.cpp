@@ -2,47 +2,74 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "pdsim/output/raster.hpp"
 
 namespace pdsim {
 
-void write_field_png(const std::filesystem::path& path, const Grid& grid, const std::vector<double>& values,
-                     const std::vector<std::ptrdiff_t>& points, const FieldPicture& pic) {
-  // Extent of the drawn points in cells.
-  int imin = grid.nx(), imax = -1, jmin = grid.ny(), jmax = -1;
+PictureExtent drawn_extent(const Grid& grid, const std::vector<std::ptrdiff_t>& points) {
+  PictureExtent e{std::numeric_limits<int>::max(), -1, std::numeric_limits<int>::max(), -1};
   for (auto c : points) {
-    imin = std::min(imin, grid.i_of(c));
-    imax = std::max(imax, grid.i_of(c));
-    jmin = std::min(jmin, grid.j_of(c));
-    jmax = std::max(jmax, grid.j_of(c));
+    e.imin = std::min(e.imin, grid.i_of(c));
+    e.imax = std::max(e.imax, grid.i_of(c));
+    e.jmin = std::min(e.jmin, grid.global_row(c));
+    e.jmax = std::max(e.jmax, grid.global_row(c));
   }
-  if (imax < imin) return;
-  const int ncx = imax - imin + 1, ncy = jmax - jmin + 1;
-  const double scale = std::min(static_cast<double>(pic.max_width) / ncx, static_cast<double>(pic.max_height) / ncy);
-  const int pw = std::max(1, static_cast<int>(std::floor(ncx * scale)));
-  const int ph = std::max(1, static_cast<int>(std::floor(ncy * scale)));
+  return e;
+}
+
+PictureLayout::PictureLayout(const PictureExtent& extent, const FieldPicture& pic) : extent_(extent) {
+  if (extent.empty()) throw std::logic_error("PictureLayout: no points to draw");
+  const int ncx = extent.imax - extent.imin + 1, ncy = extent.jmax - extent.jmin + 1;
+  scale_ = std::min(static_cast<double>(pic.max_width) / ncx, static_cast<double>(pic.max_height) / ncy);
+  width_ = std::max(1, static_cast<int>(std::floor(ncx * scale_)));
+  height_ = std::max(1, static_cast<int>(std::floor(ncy * scale_)));
+}
+
+int PictureLayout::cell_column(int px) const {
+  return extent_.imin + std::min(extent_.imax - extent_.imin, static_cast<int>((px + 0.5) / scale_));
+}
+
+int PictureLayout::cell_row(int py) const {
+  return extent_.jmin + std::min(extent_.jmax - extent_.jmin, static_cast<int>((py + 0.5) / scale_));
+}
+
+SampledPixels sample_pixel_rows(const Grid& grid, const std::vector<double>& values,
+                                const std::vector<std::ptrdiff_t>& points, const PictureLayout& layout, int first_row,
+                                int end_row) {
+  std::vector<std::uint8_t> drawn(grid.cells(), 0);
+  for (auto c : points) drawn[static_cast<std::size_t>(c)] = 1;
+  SampledPixels out;
+  for (int py = 0; py < layout.height(); ++py) {
+    const int row = layout.cell_row(py);
+    if (row < first_row || row >= end_row) continue;
+    for (int px = 0; px < layout.width(); ++px) {
+      const std::ptrdiff_t c = grid.index(layout.cell_column(px), row - grid.row0());
+      const bool here = drawn[static_cast<std::size_t>(c)] != 0;
+      out.value.push_back(here ? values[static_cast<std::size_t>(c)] : 0.0);
+      out.present.push_back(here ? 1 : 0);
+    }
+  }
+  return out;
+}
+
+void draw_field_png(const std::filesystem::path& path, const PictureLayout& layout, const SampledPixels& pixels,
+                    const FieldPicture& pic) {
+  const int pw = layout.width(), ph = layout.height();
+  if (pixels.present.size() != static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph)) {
+    throw std::logic_error("draw_field_png: the sampled pixels do not fill the plot area");
+  }
   const int left = 20, right = 130, bottom = 20, top = 50;
   RgbImage img(left + pw + right, bottom + ph + top);
-
-  // Each pixel shows the cell under its centre: blocks when the lattice is
-  // coarse, sampling when it is finer than the picture.
-  std::vector<double> cellval(static_cast<std::size_t>(ncx) * ncy, std::nan(""));
-  std::vector<unsigned char> present(cellval.size(), 0);
-  for (auto c : points) {
-    const std::size_t at = static_cast<std::size_t>(grid.j_of(c) - jmin) * ncx + (grid.i_of(c) - imin);
-    cellval[at] = values[c];
-    present[at] = 1;
-  }
   const double span = pic.vmax > pic.vmin ? pic.vmax - pic.vmin : 1.0;
   img.fill_rect(left, bottom, left + pw, bottom + ph, {235, 235, 235});
+  std::size_t at = 0;
   for (int py = 0; py < ph; ++py) {
-    const int cj = std::min(ncy - 1, static_cast<int>((py + 0.5) / scale));
-    for (int px = 0; px < pw; ++px) {
-      const int ci = std::min(ncx - 1, static_cast<int>((px + 0.5) / scale));
-      const std::size_t at = static_cast<std::size_t>(cj) * ncx + ci;
-      if (!present[at]) continue;
-      const double t = (cellval[at] - pic.vmin) / span;
+    for (int px = 0; px < pw; ++px, ++at) {
+      if (!pixels.present[at]) continue;
+      const double t = (pixels.value[at] - pic.vmin) / span;
       img.set(left + px, bottom + py, pic.signed_map ? diverging(2.0 * t - 1.0) : viridis(t));
     }
   }
@@ -52,6 +79,15 @@ void write_field_png(const std::filesystem::path& path, const Grid& grid, const 
                   pic.signed_map);
   img.text(left, bottom + ph + 16, pic.title, 16, {0, 0, 0}, 0, 0);
   img.save_png(path);
+}
+
+void write_field_png(const std::filesystem::path& path, const Grid& grid, const std::vector<double>& values,
+                     const std::vector<std::ptrdiff_t>& points, const FieldPicture& pic) {
+  const PictureExtent extent = drawn_extent(grid, points);
+  if (extent.empty()) return;
+  const PictureLayout layout(extent, pic);
+  const SampledPixels pixels = sample_pixel_rows(grid, values, points, layout, grid.row0(), grid.row0() + grid.ny());
+  draw_field_png(path, layout, pixels, pic);
 }
 
 }  // namespace pdsim

@@ -8,10 +8,9 @@
 
 #include "pdsim/core/errors.hpp"
 #include "pdsim/output/atomic_file.hpp"
-#include "pdsim/output/field_picture.hpp"
 #include "pdsim/output/probes.hpp"
 #include "pdsim/run/crack_tracker.hpp"
-#include "pdsim/run/gathered_lattice.hpp"
+#include "pdsim/run/field_picture_ranks.hpp"
 #include "pdsim/util/format.hpp"
 
 namespace pdsim {
@@ -209,17 +208,15 @@ bool OutputWriter::draws_damage(const Model& m) const {
   return output_.boolean("picture") && m.bonds.has_bond_state;
 }
 
-void OutputWriter::write_damage_picture(const GatheredLattice& lattice, const std::vector<double>& phi,
-                                        const std::string& title) const {
-  const Grid& g = lattice.grid();
+void OutputWriter::write_damage_picture(const Model& m, const std::string& title) const {
   std::vector<std::ptrdiff_t> cells;
-  for (auto c : lattice.points()) {
-    if (g.kind(c) == PointKind::Material) cells.push_back(c);
+  for (auto c : m.points) {
+    if (m.grid.kind(c) == PointKind::Material) cells.push_back(c);
   }
   FieldPicture pic;
   pic.title = title;
   pic.label = "damage";
-  write_field_png(dir_ / "damage.png", g, phi, cells, pic);
+  write_model_field_png(dir_ / "damage.png", m, m.damage_index(), cells, pic);
 }
 
 }  // namespace pdsim

@@ -13,7 +13,6 @@
 #include "pdsim/plugin/registry.hpp"
 #include "pdsim/run/boundary_conditions.hpp"
 #include "pdsim/run/crack_tracker.hpp"
-#include "pdsim/run/gathered_lattice.hpp"
 #include "pdsim/run/interrupt.hpp"
 #include "pdsim/run/output_writer.hpp"
 #include "pdsim/run/progress.hpp"
@@ -224,8 +223,8 @@ int Simulation::run() {
 }
 
 // energy.csv, crack.csv, crack_path.csv and damage.png, by rank 0; the
-// centreline and the picture read the whole lattice, gathered there from
-// every rank.
+// picture from the pixel rows every rank samples of its own rows
+// (field_picture_ranks.hpp).
 void Simulation::write_dynamic_outputs() {
   const Centreline line = crack_ ? crack_->centreline(*model_) : Centreline{};
   if (root()) {
@@ -235,11 +234,9 @@ void Simulation::write_dynamic_outputs() {
       output_->write_crack_path(line);
     }
   }
-  if (!output_->draws_damage(*model_)) return;
-  const GatheredLattice whole(*model_);
-  const std::vector<double> phi = whole.per_cell(model_->damage_index());
-  if (root())
-    output_->write_damage_picture(whole, phi, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
+  if (output_->draws_damage(*model_)) {
+    output_->write_damage_picture(*model_, summary_.scene + "  t = " + format_sig(summary_.time, 4) + " s");
+  }
 }
 
 bool Simulation::allow_unconverged() const {

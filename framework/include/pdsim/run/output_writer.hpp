@@ -31,10 +31,10 @@ class OutputWriter {
   // crack_path.csv: the connected crack's centreline at the end of the run.
   void write_crack_path(const struct Centreline& line) const;
   // damage.png, where the scene asks for it and the model has bond state:
-  // the damage index phi (per cell of the lattice) at its material points.
+  // the damage index at the material points.  Collective on several ranks
+  // (field_picture_ranks.hpp); rank 0 writes it.
   bool draws_damage(const Model& m) const;
-  void write_damage_picture(const class GatheredLattice& lattice, const std::vector<double>& phi,
-                            const std::string& title) const;
+  void write_damage_picture(const Model& m, const std::string& title) const;
   PvdSeries& series() { return pvd_; }
 
   // The point cloud of a frame, with the fields the scene asked for.

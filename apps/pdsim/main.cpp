@@ -110,14 +110,20 @@ int dispatch(const cli::Options& o, Registry& registry, const std::vector<std::s
   return command_run(registry, o);
 }
 
+// A failure of this rank, named by its rank where it is not rank 0 (whose
+// output alone the terminal shows otherwise).
+void report_on_this_rank(std::ostream& err, const std::string& message) {
+  err << "pdsim: " << (ranks::is_root() ? "" : "rank " + std::to_string(ranks::rank()) + ": ") << message << "\n";
+  err.flush();
+}
+
 // A failure that only this rank knows of ends the whole job (docs/mpi.md):
 // the other ranks may be waiting for this one (in a split run, rank 0 too).
 // An input error is found the same way on every rank, so each ends by
 // itself and rank 0 alone reports it.
 int fail(std::ostream& err, const std::string& message, int code) {
   if (ranks::count() > 1 && (!ranks::is_root() || g_split_run)) {
-    err << "pdsim: " << (ranks::is_root() ? "" : "rank " + std::to_string(ranks::rank()) + ": ") << message << "\n";
-    err.flush();
+    report_on_this_rank(err, message);
     ranks::abort_all(code);
   }
   err << "pdsim: " << message << "\n";
@@ -150,6 +156,10 @@ int main(int argc, char** argv) {
       return dispatch(cli::parse(argc, argv), registry, std::vector<std::string>(argv, argv + argc));
     } catch (const PeerFailure& e) {
       return e.exit_code();  // rank 0 reported it
+    } catch (const AgreedNumericalError& e) {
+      // Every rank knows of it and ends normally with its exit code.
+      report_on_this_rank(err, e.what());
+      return kExitNumerical;
     } catch (const InputError& e) {
       for (const auto& m : e.messages()) std::cerr << m << "\n";
       if (e.messages().size() > 1) std::cerr << "pdsim: " << e.messages().size() << " errors\n";

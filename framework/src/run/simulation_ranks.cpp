@@ -49,21 +49,21 @@ void Simulation::check_finite_on_every_rank(long step, double t) const {
     check_finite(step, t);
     return;
   }
-  std::exception_ptr error;
+  bool failed = false;
   std::string message;
   try {
     check_finite(step, t);
   } catch (const NumericalError& e) {
-    error = std::current_exception();
+    failed = true;
     message = e.what();
   }
   // Every rank ends here: rank 0 learns the failing rank's message, so that
   // the summary says what one process's says.
-  const FirstFailure first = first_failure(*links_, static_cast<bool>(error), message);
+  const FirstFailure first = first_failure(*links_, failed, message);
   if (first.rank < 0) return;
   agreed_failure_ = true;
   agreed_failure_message_ = first.message;
-  if (first.rank == links_->rank) std::rethrow_exception(error);
+  if (first.rank == links_->rank) throw AgreedNumericalError(message);
   throw PeerFailure(kExitNumerical);
 }
 

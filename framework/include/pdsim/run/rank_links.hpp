@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pdsim/core/errors.hpp"
 #include "pdsim/model/subdomain.hpp"
 
 namespace pdsim {
@@ -21,6 +22,17 @@ class PeerFailure : public std::runtime_error {
 
  private:
   int exit_code_;
+};
+
+// A numerical failure of this rank that every rank has agreed on
+// (Simulation::check_finite_on_every_rank, docs/mpi.md "Failure"): the
+// others end with its exit code through MPI_Finalize, so this rank reports
+// it and ends the same way.  Ending the job instead (MPI_Abort) races the
+// others' MPI_Finalize, and mpirun's exit code then depends on which comes
+// first.
+class AgreedNumericalError : public NumericalError {
+ public:
+  using NumericalError::NumericalError;
 };
 
 // Runs fn on rank 0 alone (every process when links is null), then every

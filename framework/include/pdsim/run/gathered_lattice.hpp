@@ -1,12 +1,13 @@
 #pragma once
-// The whole lattice, where a run reads it whole (the crack metrics of
-// crack_tracker.hpp, the damage picture).  On one process it is the model's
-// own grid and points.  On several ranks (docs/mpi.md "Damage over ranks")
-// rank 0 holds a grid of the whole lattice (its kinds: one byte per cell,
-// gathered once) and its point list, and a per-point value is gathered onto
-// it from the ranks that own the points, each rank's points in row-major
-// order: the ranks' bands increase, so rank order is the global row-major
-// order.  The other ranks take part in the gathers and hold nothing.
+// The whole lattice, where a run reads it whole: the fem reference of
+// `pdsim compare`, which runs on rank 0 alone (docs/mpi.md "Compare over
+// ranks").  On one process it is the model's own grid and points.  On
+// several ranks rank 0 holds a grid of the whole lattice (its kinds: one
+// byte per cell, gathered once) and its point list, and a per-point value
+// is gathered onto it from the ranks that own the points, each rank's
+// points in row-major order: the ranks' bands increase, so rank order is
+// the global row-major order.  The other ranks take part in the gathers
+// and hold nothing.
 #include <cstdint>
 #include <cstring>
 #include <memory>

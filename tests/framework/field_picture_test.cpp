@@ -8,7 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <vector>
 
 #include "pdsim/output/field_picture.hpp"
@@ -52,10 +52,6 @@ std::vector<std::ptrdiff_t> points_in_rows(const Grid& g, int first, int end) {
   return out;
 }
 
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
 void expect_bands_give_whole(int rows, const std::vector<int>& cuts) {
   FieldPicture pic;
   const Grid whole = rows_of_lattice(0, rows);
@@ -64,10 +60,10 @@ void expect_bands_give_whole(int rows, const std::vector<int>& cuts) {
   const PictureExtent want_extent = drawn_extent(whole, whole_points);
   const PictureLayout layout(want_extent, pic);
   const SampledPixels want = sample_pixel_rows(whole, whole_values, whole_points, layout, 0, rows);
-  ASSERT_EQ(want.present.size(), static_cast<std::size_t>(layout.width()) * layout.height());
+  ASSERT_EQ(want.pixels(), static_cast<std::size_t>(layout.width()) * layout.height());
 
   PictureExtent extent{1 << 30, -1, 1 << 30, -1};
-  SampledPixels got;
+  std::vector<std::uint8_t> got;
   for (std::size_t b = 0; b + 1 < cuts.size(); ++b) {
     const int row0 = std::max(0, cuts[b] - kGhostRows), end = std::min(rows, cuts[b + 1] + kGhostRows);
     const Grid band = rows_of_lattice(row0, end - row0);
@@ -76,18 +72,14 @@ void expect_bands_give_whole(int rows, const std::vector<int>& cuts) {
     extent = {std::min(extent.imin, e.imin), std::max(extent.imax, e.imax), std::min(extent.jmin, e.jmin),
               std::max(extent.jmax, e.jmax)};
     const SampledPixels part = sample_pixel_rows(band, values_on(band), owned, layout, cuts[b], cuts[b + 1]);
-    got.value.insert(got.value.end(), part.value.begin(), part.value.end());
-    got.present.insert(got.present.end(), part.present.begin(), part.present.end());
+    got.insert(got.end(), part.bytes().begin(), part.bytes().end());
   }
   EXPECT_EQ(extent.imin, want_extent.imin);
   EXPECT_EQ(extent.imax, want_extent.imax);
   EXPECT_EQ(extent.jmin, want_extent.jmin);
   EXPECT_EQ(extent.jmax, want_extent.jmax);
-  ASSERT_EQ(got.present, want.present);
-  ASSERT_EQ(got.value.size(), want.value.size());
-  for (std::size_t k = 0; k < want.value.size(); ++k) {
-    ASSERT_TRUE(same_bits(got.value[k], want.value[k])) << "pixel " << k;
-  }
+  // The drawn flags and the values' bits.
+  EXPECT_EQ(got, want.bytes());
 }
 
 TEST(FieldPicture, BandsOfACoarseLatticeGiveItsBlocks) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -36,20 +37,33 @@ int PictureLayout::cell_row(int py) const {
   return extent_.jmin + std::min(extent_.jmax - extent_.jmin, static_cast<int>((py + 0.5) / scale_));
 }
 
+void SampledPixels::add(bool present, double value) {
+  const std::size_t at = bytes_.size();
+  bytes_.resize(at + kPixelBytes);
+  bytes_[at] = present ? 1 : 0;
+  std::memcpy(bytes_.data() + at + 1, &value, sizeof value);
+}
+
 SampledPixels sample_pixel_rows(const Grid& grid, const std::vector<double>& values,
                                 const std::vector<std::ptrdiff_t>& points, const PictureLayout& layout, int first_row,
                                 int end_row) {
   std::vector<std::uint8_t> drawn(grid.cells(), 0);
   for (auto c : points) drawn[static_cast<std::size_t>(c)] = 1;
-  SampledPixels out;
-  for (int py = 0; py < layout.height(); ++py) {
+  auto mine = [&](int py) {
     const int row = layout.cell_row(py);
-    if (row < first_row || row >= end_row) continue;
+    return row >= first_row && row < end_row;
+  };
+  std::size_t rows = 0;
+  for (int py = 0; py < layout.height(); ++py) rows += mine(py);
+  SampledPixels out;
+  out.reserve(rows * static_cast<std::size_t>(layout.width()));
+  for (int py = 0; py < layout.height(); ++py) {
+    if (!mine(py)) continue;
+    const int row = layout.cell_row(py);
     for (int px = 0; px < layout.width(); ++px) {
       const std::ptrdiff_t c = grid.index(layout.cell_column(px), row - grid.row0());
       const bool here = drawn[static_cast<std::size_t>(c)] != 0;
-      out.value.push_back(here ? values[static_cast<std::size_t>(c)] : 0.0);
-      out.present.push_back(here ? 1 : 0);
+      out.add(here, here ? values[static_cast<std::size_t>(c)] : 0.0);
     }
   }
   return out;
@@ -58,7 +72,8 @@ SampledPixels sample_pixel_rows(const Grid& grid, const std::vector<double>& val
 void draw_field_png(const std::filesystem::path& path, const PictureLayout& layout, const SampledPixels& pixels,
                     const FieldPicture& pic) {
   const int pw = layout.width(), ph = layout.height();
-  if (pixels.present.size() != static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph)) {
+  if (pixels.bytes().size() !=
+      static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph) * SampledPixels::kPixelBytes) {
     throw std::logic_error("draw_field_png: the sampled pixels do not fill the plot area");
   }
   const int left = 20, right = 130, bottom = 20, top = 50;
@@ -68,8 +83,8 @@ void draw_field_png(const std::filesystem::path& path, const PictureLayout& layo
   std::size_t at = 0;
   for (int py = 0; py < ph; ++py) {
     for (int px = 0; px < pw; ++px, ++at) {
-      if (!pixels.present[at]) continue;
-      const double t = (pixels.value[at] - pic.vmin) / span;
+      if (!pixels.present(at)) continue;
+      const double t = (pixels.value(at) - pic.vmin) / span;
       img.set(left + px, bottom + py, pic.signed_map ? diverging(2.0 * t - 1.0) : viridis(t));
     }
   }

@@ -1,8 +1,5 @@
 #include "pdsim/run/field_picture_ranks.hpp"
 
-#include <cstring>
-#include <stdexcept>
-
 namespace pdsim {
 
 namespace {
@@ -15,31 +12,6 @@ PictureExtent extent_over_ranks(const RankLinks& l, PictureExtent e) {
   e.jmin = static_cast<int>(-l.max_all(-static_cast<double>(e.jmin)));
   e.jmax = static_cast<int>(l.max_all(e.jmax));
   return e;
-}
-
-// Per pixel its present flag and its value's bytes, so that the ranks'
-// pixel rows join by concatenation.
-constexpr std::size_t kPixelBytes = 1 + sizeof(double);
-
-std::vector<std::uint8_t> packed(const SampledPixels& p) {
-  std::vector<std::uint8_t> bytes(p.present.size() * kPixelBytes);
-  for (std::size_t k = 0; k < p.present.size(); ++k) {
-    bytes[k * kPixelBytes] = p.present[k];
-    std::memcpy(bytes.data() + k * kPixelBytes + 1, &p.value[k], sizeof(double));
-  }
-  return bytes;
-}
-
-SampledPixels unpacked(const std::vector<std::uint8_t>& bytes) {
-  if (bytes.size() % kPixelBytes != 0) throw std::logic_error("write_model_field_png: a partial pixel gathered");
-  SampledPixels p;
-  p.present.resize(bytes.size() / kPixelBytes);
-  p.value.resize(p.present.size());
-  for (std::size_t k = 0; k < p.present.size(); ++k) {
-    p.present[k] = bytes[k * kPixelBytes];
-    std::memcpy(&p.value[k], bytes.data() + k * kPixelBytes + 1, sizeof(double));
-  }
-  return p;
 }
 
 }  // namespace
@@ -56,7 +28,7 @@ void write_model_field_png(const std::filesystem::path& path, const Model& m, co
   const int first_row = links ? sd.first_row : m.grid.row0();
   const int end_row = links ? sd.end_row : m.grid.row0() + m.grid.ny();
   SampledPixels pixels = sample_pixel_rows(m.grid, values, points, layout, first_row, end_row);
-  if (links) pixels = unpacked(links->gather_to_root(packed(pixels)));
+  if (links) pixels = SampledPixels(links->gather_to_root(pixels.bytes()));
   if (!links || links->rank == 0) draw_field_png(path, layout, pixels, picture);
 }
 

@@ -8,8 +8,10 @@
 // (each by whoever holds the lattice row under it) and the drawing of the
 // sampled pixels.  write_field_png does all three for a lattice held whole.
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pdsim/lattice/grid.hpp"
@@ -49,11 +51,27 @@ class PictureLayout {
   int width_, height_;
 };
 
-// Pixel rows of the plot area, row-major: the value of the cell under each
-// pixel and whether that cell is drawn.
-struct SampledPixels {
-  std::vector<double> value;
-  std::vector<std::uint8_t> present;
+// Pixel rows of the plot area, row-major: for each pixel whether the cell
+// under it is drawn (one byte), then that cell's value (a double's bytes),
+// so that pixel rows sampled apart join by concatenating their bytes.
+class SampledPixels {
+ public:
+  static constexpr std::size_t kPixelBytes = 1 + sizeof(double);
+  SampledPixels() = default;
+  explicit SampledPixels(std::vector<std::uint8_t> bytes) : bytes_(std::move(bytes)) {}
+  const std::vector<std::uint8_t>& bytes() const { return bytes_; }
+  std::size_t pixels() const { return bytes_.size() / kPixelBytes; }
+  bool present(std::size_t k) const { return bytes_[k * kPixelBytes] != 0; }
+  double value(std::size_t k) const {
+    double v;
+    std::memcpy(&v, bytes_.data() + k * kPixelBytes + 1, sizeof v);
+    return v;
+  }
+  void reserve(std::size_t pixels) { bytes_.reserve(pixels * kPixelBytes); }
+  void add(bool present, double value);
+
+ private:
+  std::vector<std::uint8_t> bytes_;
 };
 
 // The pixel rows whose cell row lies in the whole lattice's rows

@@ -137,7 +137,7 @@ void CrackTracker::find_initiation(const Model& m, const CellSet& mine, double t
   }
   // The lowest id over the ranks (exact: ids are far below 2^53).
   if (links_) {
-    const double lowest = -links_->max_all(first >= 0 ? -static_cast<double>(first) : -HUGE_VAL);
+    const double lowest = min_all(*links_, first >= 0 ? static_cast<double>(first) : HUGE_VAL);
     first = std::isfinite(lowest) ? static_cast<std::int64_t>(lowest) : -1;
   }
   if (first < 0) return;

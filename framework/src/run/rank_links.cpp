@@ -48,9 +48,8 @@ void run_on_root(const RankLinks* links, const std::function<void()>& fn) {
 }
 
 FirstFailure first_failure(const RankLinks& links, bool failed, const std::string& message) {
-  // The largest of minus the failing ranks: the lowest of them.
-  const double none = -static_cast<double>(links.count);
-  const int first = static_cast<int>(-links.max_all(failed ? -static_cast<double>(links.rank) : none));
+  // The lowest failing rank; the rank count when none failed.
+  const int first = static_cast<int>(min_all(links, failed ? links.rank : links.count));
   if (first == links.count) return {};
   std::vector<std::uint8_t> mine;
   if (links.rank == first) mine.assign(message.begin(), message.end());

@@ -29,6 +29,12 @@ struct RankLinks {
   std::function<void(int to, const std::vector<double>& send, int from, std::vector<double>& receive)> exchange;
 };
 
+// The smallest of every rank's value: the largest of their negations, exact
+// in any order, as max_all is.
+inline double min_all(const RankLinks& links, double mine) {
+  return -links.max_all(-mine);
+}
+
 struct Subdomain {
   int rank = 0, ranks = 1;
   int first_row = 0, end_row = 0;  // owned rows of the whole lattice, [first, end)

@@ -79,6 +79,29 @@ TEST(KernelPaths, ThreadCountsGiveBitwiseIdenticalRuns) {
   }
 }
 
+// A smooth field with strains of 1 to 3 % (s = 2e-2), beyond the critical
+// stretch in places, plus a rotation (the kernels are nonlinear in the
+// rotation); s is s_left for x < 0 and s_right for x > 0.
+void stretch(Model& m, double s_left, double s_right) {
+  for (auto c : m.points) {
+    const Vec2 x = m.grid.position(c);
+    const double s = x.x > 0.0 ? s_right : s_left;
+    m.fields.ux[c] = s * x.x * (1.0 + 200.0 * x.y) - 1e-2 * x.y;
+    m.fields.uy[c] = 1e-6 * std::sin(2000.0 * x.x) + 1e-2 * x.x;
+  }
+}
+
+// Two models broke the same bonds (in all, and between grains), at least
+// `at_least` of them.
+void expect_same_broken_bonds(const Model& a, const Model& b, std::size_t at_least) {
+  std::size_t broken_a = 0, broken_b = 0, inter_a = 0, inter_b = 0;
+  a.broken_bond_counts(broken_a, inter_a);
+  b.broken_bond_counts(broken_b, inter_b);
+  EXPECT_GE(broken_a, at_least);
+  EXPECT_EQ(broken_a, broken_b);
+  EXPECT_EQ(inter_a, inter_b);
+}
+
 // The neighbour-list path holds the same bonds with the same coefficients,
 // so for one displacement field it gives the stencil path's forces up to the
 // rounding of a different summation order, and breaks the same bonds.
@@ -98,15 +121,8 @@ TEST(KernelPaths, NeighbourListGivesTheStencilForces) {
     ASSERT_TRUE(list->bonds.use_neighbour_list);
     ASSERT_FALSE(stencil->bonds.use_neighbour_list);
     ASSERT_EQ(stencil->bonds.bond_count, list->bonds.bond_count);
-    // A smooth field with strains of 1 to 3 %, beyond the critical
-    // stretch in places, plus a rotation (the kernels are
-    // nonlinear in the rotation).
     for (Model* m : {stencil.get(), list.get()}) {
-      for (auto c : m->points) {
-        const Vec2 x = m->grid.position(c);
-        m->fields.ux[c] = 2e-2 * x.x * (1.0 + 200.0 * x.y) - 1e-2 * x.y;
-        m->fields.uy[c] = 1e-6 * std::sin(2000.0 * x.x) + 1e-2 * x.x;
-      }
+      stretch(*m, 2e-2, 2e-2);
       m->internal_force(true);
     }
     double fmax = 0.0, diff = 0.0;
@@ -119,12 +135,7 @@ TEST(KernelPaths, NeighbourListGivesTheStencilForces) {
     // ~100 bonds of one point summed in another order: a few ulps of the
     // largest bond force each, well under 1e-12 of the largest net force.
     EXPECT_LT(diff, 1e-12 * fmax);
-    std::size_t broken_s = 0, broken_l = 0, inter_s = 0, inter_l = 0;
-    stencil->broken_bond_counts(broken_s, inter_s);
-    list->broken_bond_counts(broken_l, inter_l);
-    EXPECT_GT(broken_s, 0u);
-    EXPECT_EQ(broken_s, broken_l);
-    EXPECT_EQ(inter_s, inter_l);
+    expect_same_broken_bonds(*stencil, *list, 1);
   }
 }
 
@@ -165,23 +176,70 @@ TEST(KernelPaths, ShallowBondLayoutsGiveBitwiseIdenticalForces) {
     ASSERT_EQ(pieced_points(*arrays), 0u);
     EXPECT_LT(pieces->bonds.coef.bytes(), arrays->bonds.coef.bytes());
     for (Model* m : {pieces.get(), arrays.get()}) {
-      for (auto c : m->points) {
-        const Vec2 x = m->grid.position(c);
-        m->fields.ux[c] = 2e-2 * x.x * (1.0 + 200.0 * x.y) - 1e-2 * x.y;
-        m->fields.uy[c] = 1e-6 * std::sin(2000.0 * x.x) + 1e-2 * x.x;
-      }
+      stretch(*m, 2e-2, 2e-2);
       m->internal_force(k.damage);
     }
     EXPECT_TRUE(bitwise_equal(pieces->fields.fx, arrays->fields.fx));
     EXPECT_TRUE(bitwise_equal(pieces->fields.fy, arrays->fields.fy));
-    std::size_t broken_p = 0, broken_a = 0, inter_p = 0, inter_a = 0;
-    pieces->broken_bond_counts(broken_p, inter_p);
-    arrays->broken_bond_counts(broken_a, inter_a);
-    if (k.damage) {
-      EXPECT_GT(broken_p, 0u);
+    expect_same_broken_bonds(*pieces, *arrays, k.damage ? 1 : 0);
+  }
+}
+
+// The smallest critical extension of the bonds of each shallow segment with
+// per-bond arrays, per offset, from the arrays themselves (existing bonds
+// only); the other segments' entries are +inf.
+std::vector<double> smallest_array_critical_extensions(const Model& m) {
+  const BondSystem& B = m.bonds;
+  const std::size_t n = static_cast<std::size_t>(B.stencil.size());
+  std::vector<double> least(B.segments.size() * n, HUGE_VAL);
+  const std::vector<double>& ecrit = B.coef.shallow[static_cast<int>(Channel::CriticalExtension)];
+  const std::vector<double>& stiff = B.coef.shallow[static_cast<int>(Channel::Stiffness)];
+  for (std::size_t q = 0; q < B.segments.size(); ++q) {
+    const Segment& s = B.segments[q];
+    if (s.deep || s.pieced) continue;
+    for (std::size_t o = 0; o < n; ++o) {
+      for (int i = 0; i < s.length; ++i) {
+        const std::size_t at = s.coef + o * s.length + i;
+        if (stiff[at] != 0.0) least[q * n + o] = std::min(least[q * n + o], ecrit[at]);  // a missing bond holds zeros
+      }
     }
-    EXPECT_EQ(broken_p, broken_a);
-    EXPECT_EQ(inter_p, inter_a);
+  }
+  return least;
+}
+
+// A shallow segment with per-bond arrays reads its critical extensions only
+// at offsets where a bond's extension exceeds the offset's floor, and sums
+// again the points whose bonds then broke; a segment near critical takes the
+// exact loop.  Both give the same bits: the same forces and the same broken
+// bonds, with many bonds breaking on the right half of the plate and none on
+// the left.  After the evaluation the segments that met a bond beyond their
+// floor are near critical, the others not.
+TEST(KernelPaths, CriticalFloorLoopGivesTheExactLoopsBits) {
+  for (const std::string set : {"corrections.surface=energy", "corrections.surface=moment", ""}) {
+    for (const std::string material : {"osb_cubic", "bb_cubic"}) {
+      if (set.empty() && material == "osb_cubic") continue;
+      SCOPED_TRACE(material + " " + set);
+      std::vector<std::string> sets{"lattice.shallow_bonds=arrays"};
+      if (!set.empty()) sets.push_back(set);
+      auto floor = model_from_text(cracked_polycrystal(material), true, sets);
+      auto exact = model_from_text(cracked_polycrystal(material), true, sets);
+      ASSERT_FALSE(floor->bonds.coef.critical_floor.empty());
+      // The floor does not exceed any array bond's critical extension.
+      EXPECT_EQ(floor->bonds.coef.critical_floor, smallest_array_critical_extensions(*floor));
+      // Every segment of the second model near critical: the exact loop.
+      std::fill(exact->bonds.near_critical.begin(), exact->bonds.near_critical.end(), std::uint8_t{255});
+      for (Model* m : {floor.get(), exact.get()}) {
+        stretch(*m, 1e-6, 2e-2);  // nearly no strain on the left
+        m->internal_force(true);
+      }
+      EXPECT_TRUE(bitwise_equal(floor->fields.fx, exact->fields.fx));
+      EXPECT_TRUE(bitwise_equal(floor->fields.fy, exact->fields.fy));
+      expect_same_broken_bonds(*floor, *exact, 500);
+      EXPECT_TRUE(floor->bonds.alive == exact->bonds.alive);
+      const auto& near = floor->bonds.near_critical;
+      EXPECT_GT(std::count(near.begin(), near.end(), std::uint8_t{0}), 0);
+      EXPECT_GT(std::count_if(near.begin(), near.end(), [](std::uint8_t v) { return v != 0; }), 0);
+    }
   }
 }
 

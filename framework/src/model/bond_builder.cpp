@@ -346,7 +346,14 @@ void ModelBuilder::fill_segment_bonds(const PointClasses& pc) {
   BondSystem& B = m_->bonds;
   const int n = B.stencil.size();
   PiecePool pool;
+  double* floor = nullptr;
+  if (B.channels.has(Channel::CriticalExtension)) {
+    B.coef.critical_floor.assign(B.segments.size() * static_cast<std::size_t>(n), HUGE_VAL);
+    B.near_critical.assign(B.segments.size(), 0);
+  }
   for (const auto& s : B.segments) {
+    if (!B.coef.critical_floor.empty())
+      floor = B.coef.critical_floor.data() + static_cast<std::size_t>(&s - B.segments.data()) * n;
     if (s.pieced) fill_pieces(pc, s, pool);
     for (int o = 0; o < n; ++o) {
       for (int i = 0; i < s.length; ++i) {
@@ -362,6 +369,7 @@ void ModelBuilder::fill_segment_bonds(const PointClasses& pc) {
         for (int q = 0; q < kChannelCount; ++q) {
           if (!B.coef.shallow[q].empty()) B.coef.shallow[q][at] = c[q];
         }
+        if (floor) floor[o] = std::min(floor[o], c[static_cast<int>(Channel::CriticalExtension)]);
       }
     }
   }

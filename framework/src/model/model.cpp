@@ -18,7 +18,7 @@ std::size_t Fields::bytes() const {
 std::size_t BondCoefficients::bytes() const {
   std::size_t n = 0;
   for (int c = 0; c < kChannelCount; ++c) n += table[c].size() + shallow[c].size();
-  return sizeof(double) * (n + pool.size()) + sizeof(BondPiece) * pieces.size();
+  return sizeof(double) * (n + pool.size() + critical_floor.size()) + sizeof(BondPiece) * pieces.size();
 }
 
 const char* channel_name(Channel c) {
@@ -79,6 +79,7 @@ KernelArgs Model::kernel_args(FieldView view, bool test_damage) {
   }
   KernelArgs a{bonds, bonds.alive.empty() ? nullptr : bonds.alive.data(),
                bonds.list.alive.empty() ? nullptr : bonds.list.alive.data(), view, test_damage && bonds.has_bond_state};
+  a.near_critical = bonds.near_critical.empty() ? nullptr : bonds.near_critical.data();
   return a;
 }
 

@@ -88,7 +88,22 @@ void ModelBuilder::gather_fallbacks(Vec2& worst_at) {
 void ModelBuilder::keep_owned_rows() {
   BondSystem& B = m_->bonds;
   const int lo = m_->subdomain.first_local(), hi = m_->subdomain.end_local();
-  std::erase_if(B.segments, [&](const Segment& s) { return s.row < lo || s.row >= hi; });
+  const auto ghost = [&](const Segment& s) { return s.row < lo || s.row >= hi; };
+  // The per-segment critical floors and near-critical counts follow their
+  // segments (bond_system.hpp: indexed by the segment's place).
+  if (!B.coef.critical_floor.empty()) {
+    const std::size_t n = static_cast<std::size_t>(B.stencil.size());
+    std::size_t kept = 0;
+    for (std::size_t q = 0; q < B.segments.size(); ++q) {
+      if (ghost(B.segments[q])) continue;
+      std::copy_n(B.coef.critical_floor.begin() + q * n, n, B.coef.critical_floor.begin() + kept * n);
+      B.near_critical[kept] = B.near_critical[q];
+      ++kept;
+    }
+    B.coef.critical_floor.resize(kept * n);
+    B.near_critical.resize(kept);
+  }
+  std::erase_if(B.segments, ghost);
   std::erase_if(m_->points, [&](std::ptrdiff_t c) { return !owned(c); });
   for (auto& b : m_->boundaries) std::erase_if(b.cells, [&](std::ptrdiff_t c) { return !owned(c); });
   const Stencil& st = B.stencil;

@@ -51,7 +51,8 @@ struct KernelArgs {
   std::uint64_t* alive = nullptr;      // stencil alive bits (bonds.alive, writable), or null
   std::uint8_t* list_alive = nullptr;  // neighbour-list alive flags (bonds.list.alive, writable)
   FieldView fields;
-  bool damage = false;  // test and break bonds in this pass
+  bool damage = false;                    // test and break bonds in this pass
+  std::uint8_t* near_critical = nullptr;  // bonds.near_critical (writable), or null
 };
 
 class Model;

@@ -99,7 +99,8 @@ template <bool Deep, bool Bits, class Body>
 // The offsets of a pieced segment, each expanded from its pieces first;
 // Reads: the channels the body reads (a bit per Channel), the ones expanded.
 template <bool Bits, unsigned Reads, class Body>
-void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body& body) {
+[[gnu::always_inline]] inline void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive,
+                                                       Body& body) {
   alignas(64) unsigned char unpacked[kMaxSegmentLength];
   alignas(64) unsigned char over[kMaxSegmentLength];
   alignas(64) ExpandedCoefs expanded;
@@ -112,8 +113,12 @@ void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
   }
 }
 
+// Inlined into its caller, with pieced_segment_loop: out of line (GCC's
+// choice once the state-based force grew its floor loop) the pieced s43
+// force ran 5-7 % slower.
 template <bool Deep, bool Bits, unsigned Reads, class Body>
-inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body&& body) {
+[[gnu::always_inline]] inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive,
+                                                Body&& body) {
   if constexpr (!Deep) {
     if (s.pieced) return pieced_segment_loop<Bits, Reads>(b, s, alive, body);
   }

@@ -127,6 +127,24 @@ inline constexpr bool kTermFlagsBreaks = [] {
     return false;
 }();
 
+// Whether a force term's damage test compares a measure of the bond with
+// its critical extension (Breaks::measure(kin)): then no bond whose measure
+// stays below the smallest critical extension of its offset can break
+// (BondCoefficients::critical_floor).
+template <class Term>
+inline constexpr bool kTermBreaksAboveFloor = [] {
+  if constexpr (kTermBreaks<Term>) return requires(BondKinematics kin) {
+      Term::Breaks::measure(kin);
+    };
+  else
+    return false;
+}();
+
+// The force evaluations a segment takes the exact damage loop for once its
+// floor loop met a bond beyond the floor: near a crack tip the floor loop
+// would walk most offsets twice.
+inline constexpr std::uint8_t kNearCriticalEvaluations = 16;
+
 template <class Term>
 inline constexpr bool kTermEndWeights = [] {
   if constexpr (requires { Term::kEndWeights; })
@@ -182,6 +200,18 @@ template <std::size_t N>
   accumulate_each(acc, i, live, r, std::make_index_sequence<N>{});
 }
 
+// The bonds of offset o of segment s, with the offset's coefficients c and
+// the per-end weights of end k (null: 1), for scalar code (the vector loops
+// make theirs with local __restrict pointers, offset_pass).
+template <bool Deep>
+[[gnu::always_inline]] inline StencilBonds<Deep> offset_bonds(const KernelArgs& a, const Segment& s, int o,
+                                                              const OffsetCoefs<Deep>& c, const double* share) {
+  const std::ptrdiff_t lin = a.bonds.stencil.lin[o];
+  const double* uxk = a.fields.ux + s.cell0;
+  const double* uyk = a.fields.uy + s.cell0;
+  return {stencil_geometry(a.bonds.stencil, o), c, share, s.cell0, s.cell0 + lin, uxk, uyk, uxk + lin, uyk + lin};
+}
+
 // One stencil segment: per offset one unit-stride loop over the segment's
 // points, which the compiler vectorises.  A force term's damage test costs
 // one compare and an OR: breaking is rare, and only then a second loop finds
@@ -195,10 +225,42 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   alignas(64) double share[kMaxSegmentLength];
   // A force term's break flags, as wide as a double: a flag byte per bond
   // makes the loop run 64 bonds per iteration, and spill.
-  alignas(64) std::int64_t broke[kTermFlagsBreaks<Term> ? kMaxSegmentLength : 1];
+  alignas(64)
+      std::int64_t broke[kTermFlagsBreaks<Term> || (!Deep && kTermBreaksAboveFloor<Term>) ? kMaxSegmentLength : 1];
   const bool own = kTermEndWeights<Term> && !Deep && !a.bonds.weights.empty();
   const bool damage = kTermBreaks<Term> && Bits && a.damage;
   const Stencil& st = a.bonds.stencil;
+  // A shallow segment with per-bond arrays reads its critical extensions
+  // only at the offsets where a bond's measure exceeds the offset's floor
+  // (BondCoefficients::critical_floor), unless a bond came near its
+  // critical extension in the last evaluations (BondSystem::near_critical):
+  // floor is null then, and every offset reads them.
+  const double* floor = nullptr;
+  std::uint8_t* near = nullptr;
+  if constexpr (!Deep && kTermBreaksAboveFloor<Term> && !kTermEndWeights<Term>) {
+    if (damage && !s.pieced && a.near_critical) {
+      const std::size_t index = static_cast<std::size_t>(&s - a.bonds.segments.data());  // s is an element of segments
+      near = a.near_critical + index;
+      if (*near == 0)
+        floor = a.bonds.coef.critical_floor.data() + index * static_cast<std::size_t>(st.size());
+      else
+        --*near;
+    }
+  }
+  // After bonds of offset o broke (flags in `over`), the sums of a point i
+  // of them made again over offsets 0..o, bond by bond: the floor loop added
+  // those bonds.  The operations and their order are the vector loop's, so
+  // the sums are bitwise those of the exact loop.
+  const auto sum_again = [&](int i, int o, const unsigned char* over) {
+    for (std::size_t q = 0; q < N; ++q) acc[q][i] = 0.0;
+    for (int p = 0; p <= o; ++p) {
+      const StencilBonds<false> b = offset_bonds<false>(a, s, p, offset_coefs<false>(a.bonds, s, p), nullptr);
+      Term term = segment_term;
+      prepare_offset(term, b);
+      const bool on = (segment_bits(a.alive, s, p)[i / 64] >> (i % 64)) & 1u;
+      accumulate(acc, i, on && !(p == o && over[i]), term(b, i, term_state(term, b, i)));
+    }
+  };
   // The pass of one offset, inlined into the segment loop: a shallow
   // segment by an edge has a few points, and a call per offset cost the
   // bond-based force with damage 8 % (docs/performance.md).
@@ -206,6 +268,8 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
                                unsigned char* over, int first, int last) __attribute__((always_inline))
                                ->bool {
     Term term = segment_term;  // this offset's own: its pointers are loop-invariant
+    // Its own __restrict pointers: with the bonds made by offset_bonds the
+    // bond-based force without damage ran 40 % slower.
     const double* __restrict uxk = a.fields.ux + s.cell0;
     const double* __restrict uyk = a.fields.uy + s.cell0;
     const StencilBonds<Deep> b{stencil_geometry(st, o),
@@ -230,6 +294,39 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     if constexpr (kTermBreaks<Term>) {
       if (damage) {
         using Breaks = typename Term::Breaks;
+        if constexpr (!Deep && kTermBreaksAboveFloor<Term>) {
+          if (floor) {
+            // Every bond added as alive, with a flag where its measure
+            // exceeds the floor: only then are the critical extensions read
+            // (the bonds walked again), and the bonds that broke taken out of
+            // the sums.  Flags as wide as a double (see broke): under an
+            // any-beyond reduction GCC runs this loop scalar.
+            const double fl = floor[o];
+#pragma omp simd
+            for (int i = first; i < last; ++i) {
+              const bool al = alive(i);
+              broke[i] = static_cast<std::int64_t>(al & (Breaks::measure(term_state(term, b, i)) > fl));
+              accumulate(acc, i, al, term(b, i, term_state(term, b, i)));
+            }
+            std::int64_t beyond = 0;
+            for (int i = first; i < last; ++i) beyond |= broke[i];
+            if (beyond == 0) return false;
+            *near = kNearCriticalEvaluations;
+            floor = nullptr;  // the segment's other offsets take the exact loop
+#pragma omp simd
+            for (int i = first; i < last; ++i) {
+              broke[i] &= static_cast<std::int64_t>(Breaks{}(b, i, term_state(term, b, i)));
+            }
+            std::int64_t any = 0;
+            for (int i = first; i < last; ++i) any |= broke[i];
+            if (any == 0) return false;
+            for (int i = first; i < last; ++i) over[i] = static_cast<unsigned char>(broke[i]);
+            for (int i = first; i < last; ++i) {
+              if (over[i]) sum_again(i, o, over);
+            }
+            return true;
+          }
+        }
         if constexpr (kTermFlagsBreaks<Term>) {
           // Each bond's break flag stored as the loop runs, then one scan.
 #pragma omp simd
@@ -335,8 +432,10 @@ void for_bonds(const KernelArgs& a, Block block, const Term& term) {
 struct ExtensionBeyondCritical {
   template <class Bond>
   [[gnu::always_inline]] bool operator()(const Bond& b, int i, BondKinematics kin) const {
-    return kin.ext > b.template ch<Channel::CriticalExtension>(i);
+    return measure(kin) > b.template ch<Channel::CriticalExtension>(i);
   }
+  // What is compared with the critical extension.
+  [[gnu::always_inline]] static double measure(BondKinematics kin) { return kin.ext; }
 };
 
 // Per-bond kinematics for terms that need the deformed bond.

@@ -118,6 +118,14 @@ struct BondCoefficients {
   // (every channel 0).
   std::vector<BondPiece> pieces;
   std::vector<double> pool;
+  // Per segment and stencil offset, [segment index * stencil size + offset]:
+  // the smallest critical extension of the segment's bonds at that offset,
+  // for shallow segments with per-bond arrays (empty without damage).  No
+  // bond whose extension stays below it can break, so their damage loop
+  // reads the critical extensions only at offsets where a bond's extension
+  // exceeds it (bond_traversal.hpp): a third of the bytes that a
+  // state-based force reads per bond, half of a bond-based one's.
+  std::vector<double> critical_floor;
   std::size_t bytes() const;
 };
 
@@ -148,6 +156,11 @@ struct BondSystem {
   BondCoefficients coef;
   bool has_bond_state = false;       // alive bits exist (damage or pre-cracks)
   std::vector<std::uint64_t> alive;  // per segment, [segment.bits + offset * words + word]
+  // Per segment, written by the damage loop: the force evaluations left
+  // before the segment is tested against its critical floor again, once one
+  // of its bonds came near its critical extension (0: tested).  It picks one
+  // of two loops that give the same bits.  Empty without a critical floor.
+  std::vector<std::uint8_t> near_critical;
   bool use_neighbour_list = false;
   NeighbourList list;
   std::vector<double> family_weight;  // per cell: sum of w over the initial family (theory.md §6)

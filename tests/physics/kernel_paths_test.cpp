@@ -207,38 +207,44 @@ std::vector<double> smallest_array_critical_extensions(const Model& m) {
   return least;
 }
 
-// A shallow segment with per-bond arrays reads its critical extensions only
-// at offsets where a bond's extension exceeds the offset's floor, and sums
-// again the points whose bonds then broke; a segment near critical takes the
-// exact loop.  Both give the same bits: the same forces and the same broken
+// A shallow segment (per-bond arrays or pieces) reads its critical
+// extensions only at offsets where a bond's extension exceeds the offset's
+// floor, and sums again the points whose bonds then broke; a segment near
+// critical takes the exact loop.  Both give the same bits: the same forces and the same broken
 // bonds, with many bonds breaking on the right half of the plate and none on
 // the left.  After the evaluation the segments that met a bond beyond their
 // floor are near critical, the others not.
 TEST(KernelPaths, CriticalFloorLoopGivesTheExactLoopsBits) {
-  for (const std::string set : {"corrections.surface=energy", "corrections.surface=moment", ""}) {
-    for (const std::string material : {"osb_cubic", "bb_cubic"}) {
-      if (set.empty() && material == "osb_cubic") continue;
-      SCOPED_TRACE(material + " " + set);
-      std::vector<std::string> sets{"lattice.shallow_bonds=arrays"};
-      if (!set.empty()) sets.push_back(set);
-      auto floor = model_from_text(cracked_polycrystal(material), true, sets);
-      auto exact = model_from_text(cracked_polycrystal(material), true, sets);
-      ASSERT_FALSE(floor->bonds.coef.critical_floor.empty());
-      // The floor does not exceed any array bond's critical extension.
-      EXPECT_EQ(floor->bonds.coef.critical_floor, smallest_array_critical_extensions(*floor));
-      // Every segment of the second model near critical: the exact loop.
-      std::fill(exact->bonds.near_critical.begin(), exact->bonds.near_critical.end(), std::uint8_t{255});
-      for (Model* m : {floor.get(), exact.get()}) {
-        stretch(*m, 1e-6, 2e-2);  // nearly no strain on the left
-        m->internal_force(true);
+  for (const std::string layout : {"arrays", "pieces"}) {
+    for (const std::string set : {"corrections.surface=energy", "corrections.surface=moment", ""}) {
+      for (const std::string material : {"osb_cubic", "bb_cubic"}) {
+        if (set.empty() && material == "osb_cubic") continue;
+        SCOPED_TRACE(material + " " + set + " " + layout);
+        std::vector<std::string> sets{"lattice.shallow_bonds=" + layout};
+        if (!set.empty()) sets.push_back(set);
+        auto floor = model_from_text(cracked_polycrystal(material), true, sets);
+        auto exact = model_from_text(cracked_polycrystal(material), true, sets);
+        ASSERT_FALSE(floor->bonds.coef.critical_floor.empty());
+        // The floor is the smallest critical extension of the arrays' bonds.
+        if (layout == "arrays") {
+          EXPECT_EQ(floor->bonds.coef.critical_floor, smallest_array_critical_extensions(*floor));
+        } else {
+          ASSERT_GT(pieced_points(*floor), floor->points.size() / 2);
+        }
+        // Every segment of the second model near critical: the exact loop.
+        std::fill(exact->bonds.near_critical.begin(), exact->bonds.near_critical.end(), std::uint8_t{255});
+        for (Model* m : {floor.get(), exact.get()}) {
+          stretch(*m, 1e-6, 2e-2);  // nearly no strain on the left
+          m->internal_force(true);
+        }
+        EXPECT_TRUE(bitwise_equal(floor->fields.fx, exact->fields.fx));
+        EXPECT_TRUE(bitwise_equal(floor->fields.fy, exact->fields.fy));
+        expect_same_broken_bonds(*floor, *exact, 500);
+        EXPECT_TRUE(floor->bonds.alive == exact->bonds.alive);
+        const auto& near = floor->bonds.near_critical;
+        EXPECT_GT(std::count(near.begin(), near.end(), std::uint8_t{0}), 0);
+        EXPECT_GT(std::count_if(near.begin(), near.end(), [](std::uint8_t v) { return v != 0; }), 0);
       }
-      EXPECT_TRUE(bitwise_equal(floor->fields.fx, exact->fields.fx));
-      EXPECT_TRUE(bitwise_equal(floor->fields.fy, exact->fields.fy));
-      expect_same_broken_bonds(*floor, *exact, 500);
-      EXPECT_TRUE(floor->bonds.alive == exact->bonds.alive);
-      const auto& near = floor->bonds.near_critical;
-      EXPECT_GT(std::count(near.begin(), near.end(), std::uint8_t{0}), 0);
-      EXPECT_GT(std::count_if(near.begin(), near.end(), [](std::uint8_t v) { return v != 0; }), 0);
     }
   }
 }

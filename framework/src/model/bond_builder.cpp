@@ -323,6 +323,22 @@ void ModelBuilder::fill_pieces(const PointClasses& pc, const Segment& s, PiecePo
   }
 }
 
+namespace {
+
+// Lowers floor[o] to the critical extension of every existing bond of the
+// pieces of a pieced segment (its first piece `first`, `length` points).
+void lower_floor_to_pieces(const BondCoefficients& coef, std::size_t first, int length, double* floor) {
+  const int crit = static_cast<int>(Channel::CriticalExtension);
+  int o = 0;
+  for (std::size_t p = first; p < coef.pieces.size(); ++p) {
+    const BondPiece& piece = coef.pieces[p];
+    if (piece.entry != 0) floor[o] = std::min(floor[o], coef.pool[piece.entry * kChannelCount + crit]);
+    o += piece.end == length;
+  }
+}
+
+}  // namespace
+
 // Deep tables from a representative point of each class.
 void ModelBuilder::fill_deep_tables(const std::vector<std::ptrdiff_t>& representative) {
   BondSystem& B = m_->bonds;
@@ -354,7 +370,11 @@ void ModelBuilder::fill_segment_bonds(const PointClasses& pc) {
   for (const auto& s : B.segments) {
     if (!B.coef.critical_floor.empty())
       floor = B.coef.critical_floor.data() + static_cast<std::size_t>(&s - B.segments.data()) * n;
-    if (s.pieced) fill_pieces(pc, s, pool);
+    if (s.pieced) {
+      const std::size_t first = B.coef.pieces.size();
+      fill_pieces(pc, s, pool);
+      if (floor) lower_floor_to_pieces(B.coef, first, s.length, floor);
+    }
     for (int o = 0; o < n; ++o) {
       for (int i = 0; i < s.length; ++i) {
         const std::ptrdiff_t k = s.cell0 + i;

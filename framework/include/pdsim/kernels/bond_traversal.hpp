@@ -230,15 +230,15 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   const bool own = kTermEndWeights<Term> && !Deep && !a.bonds.weights.empty();
   const bool damage = kTermBreaks<Term> && Bits && a.damage;
   const Stencil& st = a.bonds.stencil;
-  // A shallow segment with per-bond arrays reads its critical extensions
-  // only at the offsets where a bond's measure exceeds the offset's floor
+  // A shallow segment reads its critical extensions only at the offsets
+  // where a bond's measure exceeds the offset's floor
   // (BondCoefficients::critical_floor), unless a bond came near its
   // critical extension in the last evaluations (BondSystem::near_critical):
   // floor is null then, and every offset reads them.
   const double* floor = nullptr;
   std::uint8_t* near = nullptr;
   if constexpr (!Deep && kTermBreaksAboveFloor<Term> && !kTermEndWeights<Term>) {
-    if (damage && !s.pieced && a.near_critical) {
+    if (damage && a.near_critical) {
       const std::size_t index = static_cast<std::size_t>(&s - a.bonds.segments.data());  // s is an element of segments
       near = a.near_critical + index;
       if (*near == 0)
@@ -249,16 +249,35 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   }
   // After bonds of offset o broke (flags in `over`), the sums of a point i
   // of them made again over offsets 0..o, bond by bond: the floor loop added
-  // those bonds.  The operations and their order are the vector loop's, so
-  // the sums are bitwise those of the exact loop.
+  // those bonds.  Point i is read as a segment of one point (index 0), its
+  // coefficients from the per-bond arrays or from the pool entry of its
+  // piece.  The operations and their order are the vector loop's, so the
+  // sums are bitwise those of the exact loop.
   const auto sum_again = [&](int i, int o, const unsigned char* over) {
     for (std::size_t q = 0; q < N; ++q) acc[q][i] = 0.0;
+    const BondCoefficients& coef = a.bonds.coef;
+    const BondPiece* piece = s.pieced ? coef.pieces.data() + s.coef : nullptr;  // offset 0's first piece
     for (int p = 0; p <= o; ++p) {
-      const StencilBonds<false> b = offset_bonds<false>(a, s, p, offset_coefs<false>(a.bonds, s, p), nullptr);
+      OffsetCoefs<false> c;
+      if (s.pieced) {
+        while (piece->end <= i) ++piece;
+        const double* v = coef.pool.data() + static_cast<std::size_t>(piece->entry) * kChannelCount;
+        for (int q = 0; q < kChannelCount; ++q)
+          c.ch[q].p = a.bonds.channels.has(static_cast<Channel>(q)) ? v + q : nullptr;
+        while (piece->end < s.length) ++piece;
+        ++piece;  // the next offset's first piece
+      } else {
+        c = offset_coefs<false>(a.bonds, s, p);
+        for (auto& ch : c.ch) ch.p = ch.p ? ch.p + i : nullptr;
+      }
+      const std::ptrdiff_t lin = st.lin[p], k = s.cell0 + i;
+      const double* uxk = a.fields.ux + k;
+      const double* uyk = a.fields.uy + k;
+      const StencilBonds<false> b{stencil_geometry(st, p), c, nullptr, k, k + lin, uxk, uyk, uxk + lin, uyk + lin};
       Term term = segment_term;
       prepare_offset(term, b);
       const bool on = (segment_bits(a.alive, s, p)[i / 64] >> (i % 64)) & 1u;
-      accumulate(acc, i, on && !(p == o && over[i]), term(b, i, term_state(term, b, i)));
+      accumulate(acc, i, on && !(p == o && over[i]), term(b, 0, term_state(term, b, 0)));
     }
   };
   // The pass of one offset, inlined into the segment loop: a shallow

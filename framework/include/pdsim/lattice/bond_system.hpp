@@ -120,11 +120,11 @@ struct BondCoefficients {
   std::vector<double> pool;
   // Per segment and stencil offset, [segment index * stencil size + offset]:
   // the smallest critical extension of the segment's bonds at that offset,
-  // for shallow segments with per-bond arrays (empty without damage).  No
-  // bond whose extension stays below it can break, so their damage loop
-  // reads the critical extensions only at offsets where a bond's extension
-  // exceeds it (bond_traversal.hpp): a third of the bytes that a
-  // state-based force reads per bond, half of a bond-based one's.
+  // for shallow segments (empty without damage).  No bond whose extension
+  // stays below it can break, so their damage loop reads the critical
+  // extensions only at offsets where a bond's extension exceeds it
+  // (bond_traversal.hpp): per-bond arrays then stream a third fewer bytes
+  // in a state-based force, half in a bond-based one.
   std::vector<double> critical_floor;
   std::size_t bytes() const;
 };

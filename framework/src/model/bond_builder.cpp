@@ -182,12 +182,17 @@ void ModelBuilder::merge_short_deep_runs(std::vector<int>& table_of) const {
 // neighbours clear their alive bits) would otherwise make the whole row
 // masked.  For the same reason they are cut where a pre-crack starts or
 // stops cutting a point's bonds: only the points by the crack take the
-// masked loop (the s43 benchmark 5 % faster).  Then the layout of each
+// masked loop (the s43 benchmark 5 % faster).  Without bond state there is
+// no masked loop, and rows are not cut at the bulk: two short segments by
+// each edge cost more than one (elastic scenes 12-15 % faster, one thread).
+// Then the layout of each
 // shallow segment (pieces or arrays) and the offsets of its coefficients
 // and alive bits.
 void ModelBuilder::cut_segments(const PointClasses& pc) {
   const Grid& g = m_->grid;
   BondSystem& B = m_->bonds;
+  // Without bond state a missing bond has zero coefficients, no alive bit.
+  const bool cut_at_bulk = B.has_bond_state;
   for (int j = 0; j < g.ny(); ++j) {
     int i = 0;
     while (i < g.nx()) {
@@ -205,7 +210,9 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
       int len = 0;
       while (i + len < g.nx() && len < kMaxSegmentLength) {
         const auto cc = g.index(i + len, j);
-        if (!g.exists(cc) || pc.table_of[cc] != s.table || pc.bulk[cc] != pc.bulk[c] || pc.cut[cc] != pc.cut[c]) break;
+        if (!g.exists(cc) || pc.table_of[cc] != s.table || (cut_at_bulk && pc.bulk[cc] != pc.bulk[c]) ||
+            pc.cut[cc] != pc.cut[c])
+          break;
         ++len;
       }
       s.length = len;

@@ -99,8 +99,7 @@ template <bool Deep, bool Bits, class Body>
 // The offsets of a pieced segment, each expanded from its pieces first;
 // Reads: the channels the body reads (a bit per Channel), the ones expanded.
 template <bool Bits, unsigned Reads, class Body>
-[[gnu::always_inline]] inline void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive,
-                                                       Body& body) {
+void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body& body) {
   alignas(64) unsigned char unpacked[kMaxSegmentLength];
   alignas(64) unsigned char over[kMaxSegmentLength];
   alignas(64) ExpandedCoefs expanded;
@@ -113,12 +112,8 @@ template <bool Bits, unsigned Reads, class Body>
   }
 }
 
-// Inlined into its caller, with pieced_segment_loop: out of line (GCC's
-// choice once the state-based force grew its floor loop) the pieced s43
-// force ran 5-7 % slower.
 template <bool Deep, bool Bits, unsigned Reads, class Body>
-[[gnu::always_inline]] inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive,
-                                                Body&& body) {
+inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* alive, Body&& body) {
   if constexpr (!Deep) {
     if (s.pieced) return pieced_segment_loop<Bits, Reads>(b, s, alive, body);
   }

@@ -394,14 +394,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
     return false;
   };
-  // A force term evaluated without its damage test (a.damage false) reads no
-  // critical extension: a pieced segment then expands one channel less.
-  constexpr unsigned kReads = kTermReads<Term>;
-  constexpr unsigned kReadsWithoutTest = kReads & ~channel_bit(Channel::CriticalExtension);
-  if (kTermBreaks<Term> && !damage && kReadsWithoutTest != kReads)
-    segment_loop<Deep, Bits, kReadsWithoutTest>(a.bonds, s, a.alive, offset_pass);
-  else
-    segment_loop<Deep, Bits, kReads>(a.bonds, s, a.alive, offset_pass);
+  segment_loop<Deep, Bits, kTermReads<Term>>(a.bonds, s, a.alive, offset_pass);
   for (int i = 0; i < s.length; ++i) {
     std::array<double, N> sums;
     for (std::size_t q = 0; q < N; ++q) sums[q] = acc[q][i];
@@ -435,9 +428,24 @@ void list_points(const KernelArgs& a, Block block, const Term& shared_term) {
   }
 }
 
+// A force term run without its damage test (KernelArgs::damage false): the
+// same term with no test, so that its segment loops hold only the plain bond
+// loop, which reads no critical extension (a pieced segment expands one
+// channel less).  With the damage loops beside it in one function GCC
+// inlined less: the pieced s43 force ran 5-7 % slower, or, with the loops
+// forced inline, the bond-based force with bond state and no test 3 %.
+template <class Term>
+struct WithoutDamageTest : Term {
+  using Breaks = void;
+  static constexpr unsigned kReads = kTermReads<Term> & ~channel_bit(Channel::CriticalExtension);
+};
+
 // Runs a term over the bonds of a block, by the path the bond system uses.
 template <class Term>
 void for_bonds(const KernelArgs& a, Block block, const Term& term) {
+  if constexpr (kTermBreaks<Term>) {
+    if (!a.damage) return for_bonds(a, block, WithoutDamageTest<Term>{term});
+  }
   const BondSystem& b = a.bonds;
   if (b.use_neighbour_list) return list_points(a, block, term);
   for (std::size_t s = block.begin; s < block.end; ++s) {

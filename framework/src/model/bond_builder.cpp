@@ -185,9 +185,8 @@ void ModelBuilder::merge_short_deep_runs(std::vector<int>& table_of) const {
 // masked loop (the s43 benchmark 5 % faster).  Without bond state there is
 // no masked loop, and rows are not cut at the bulk: two short segments by
 // each edge cost more than one (elastic scenes 12-15 % faster, one thread).
-// Then the layout of each
-// shallow segment (pieces or arrays) and the offsets of its coefficients
-// and alive bits.
+// Then the layout of each shallow segment (pieces or arrays) and the
+// offsets of its coefficients and alive bits.
 void ModelBuilder::cut_segments(const PointClasses& pc) {
   const Grid& g = m_->grid;
   BondSystem& B = m_->bonds;
@@ -374,9 +373,9 @@ void ModelBuilder::fill_segment_bonds(const PointClasses& pc) {
     B.coef.critical_floor.assign(B.segments.size() * static_cast<std::size_t>(n), HUGE_VAL);
     B.near_critical.assign(B.segments.size(), 0);
   }
-  for (const auto& s : B.segments) {
-    if (!B.coef.critical_floor.empty())
-      floor = B.coef.critical_floor.data() + static_cast<std::size_t>(&s - B.segments.data()) * n;
+  for (std::size_t index = 0; index < B.segments.size(); ++index) {
+    const Segment& s = B.segments[index];
+    if (!B.coef.critical_floor.empty()) floor = B.coef.critical_floor.data() + index * n;
     if (s.pieced) {
       const std::size_t first = B.coef.pieces.size();
       fill_pieces(pc, s, pool);

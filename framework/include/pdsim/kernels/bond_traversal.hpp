@@ -200,18 +200,6 @@ template <std::size_t N>
   accumulate_each(acc, i, live, r, std::make_index_sequence<N>{});
 }
 
-// The bonds of offset o of segment s, with the offset's coefficients c and
-// the per-end weights of end k (null: 1), for scalar code (the vector loops
-// make theirs with local __restrict pointers, offset_pass).
-template <bool Deep>
-[[gnu::always_inline]] inline StencilBonds<Deep> offset_bonds(const KernelArgs& a, const Segment& s, int o,
-                                                              const OffsetCoefs<Deep>& c, const double* share) {
-  const std::ptrdiff_t lin = a.bonds.stencil.lin[o];
-  const double* uxk = a.fields.ux + s.cell0;
-  const double* uyk = a.fields.uy + s.cell0;
-  return {stencil_geometry(a.bonds.stencil, o), c, share, s.cell0, s.cell0 + lin, uxk, uyk, uxk + lin, uyk + lin};
-}
-
 // One stencil segment: per offset one unit-stride loop over the segment's
 // points, which the compiler vectorises.  A force term's damage test costs
 // one compare and an OR: breaking is rare, and only then a second loop finds
@@ -287,8 +275,8 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
                                unsigned char* over, int first, int last) __attribute__((always_inline))
                                ->bool {
     Term term = segment_term;  // this offset's own: its pointers are loop-invariant
-    // Its own __restrict pointers: with the bonds made by offset_bonds the
-    // bond-based force without damage ran 40 % slower.
+    // Its own __restrict pointers: with the bonds made by a helper function
+    // the bond-based force without damage ran 40 % slower.
     const double* __restrict uxk = a.fields.ux + s.cell0;
     const double* __restrict uyk = a.fields.uy + s.cell0;
     const StencilBonds<Deep> b{stencil_geometry(st, o),

@@ -249,6 +249,66 @@ TEST(KernelPaths, CriticalFloorLoopGivesTheExactLoopsBits) {
   }
 }
 
+// The plain and damage loops run over whole vectors (Segment::lanes): the
+// points past a segment's end are computed and dropped.  A segment's lanes
+// are its length rounded up to kVectorLanes only where every neighbour of
+// the extra points is a grid cell, and the forces (with bonds breaking), the
+// broken bonds, the energy density and the linear force are bitwise those of
+// loops that stop at each segment's end.
+// The polycrystal and, for deep segments, the single crystal.
+TEST(KernelPaths, WholeVectorLanesGiveTheExactLengthsBits) {
+  for (const bool grains : {true, false}) {
+    for (const std::string layout : {"arrays", "pieces"}) {
+      for (const std::string material : {"osb_cubic", "bb_cubic"}) {
+        SCOPED_TRACE(material + " " + layout + (grains ? " polycrystal" : " single crystal"));
+        const std::vector<std::string> sets{"lattice.shallow_bonds=" + layout};
+        std::string text = cracked_polycrystal(material);
+        if (!grains) {  // rows of 100 points: deep runs of more than kMinDeepRun
+          const auto at = text.find("[microstructure]");
+          text.erase(at, text.find("[damage]") - at);
+          const std::string box = "min = [-1.25e-3, -1.25e-3]\nmax = [1.25e-3, 1.25e-3]";
+          text.replace(text.find(box), box.size(), "min = [-2.5e-3, -1.25e-3]\nmax = [2.5e-3, 1.25e-3]");
+        }
+        auto lanes = model_from_text(text, true, sets);
+        auto exact = model_from_text(text, true, sets);
+        const BondSystem& B = lanes->bonds;
+        const std::ptrdiff_t max_lin = *std::max_element(B.stencil.lin.begin(), B.stencil.lin.end());
+        int padded_deep = 0, padded_shallow = 0;
+        for (const Segment& s : B.segments) {
+          const int whole = (s.length + kVectorLanes - 1) / kVectorLanes * kVectorLanes;
+          if (s.lanes == s.length) continue;
+          EXPECT_EQ(s.lanes, whole);
+          EXPECT_LE(s.cell0 + max_lin + s.lanes, static_cast<std::ptrdiff_t>(lanes->grid.cells()));
+          (s.deep ? padded_deep : padded_shallow) += 1;
+        }
+        if (!grains) {
+          EXPECT_GT(padded_deep, 0);
+        }
+        EXPECT_GT(padded_shallow, 0);
+        for (Segment& s : exact->bonds.segments) s.lanes = s.length;
+        for (Model* m : {lanes.get(), exact.get()}) {
+          stretch(*m, 1e-6, grains ? 2e-2 : 1e-1);  // a single crystal has no weaker boundaries
+          m->internal_force(true);
+        }
+        EXPECT_TRUE(bitwise_equal(lanes->fields.fx, exact->fields.fx));
+        EXPECT_TRUE(bitwise_equal(lanes->fields.fy, exact->fields.fy));
+        expect_same_broken_bonds(*lanes, *exact, 500);
+        EXPECT_TRUE(lanes->bonds.alive == exact->bonds.alive);
+        std::vector<double> w_lanes, w_exact;
+        lanes->energy_density(w_lanes);
+        exact->energy_density(w_exact);
+        EXPECT_TRUE(bitwise_equal(w_lanes, w_exact));
+        for (Model* m : {lanes.get(), exact.get()}) {
+          Fields& f = m->fields;
+          m->linear_force(f.ux.data(), f.uy.data(), f.fx.data(), f.fy.data());
+        }
+        EXPECT_TRUE(bitwise_equal(lanes->fields.fx, exact->fields.fx));
+        EXPECT_TRUE(bitwise_equal(lanes->fields.fy, exact->fields.fy));
+      }
+    }
+  }
+}
+
 // Allocate only what the scene needs: a damage-free scene without
 // pre-cracks holds no bond state, a static one no velocities.
 TEST(KernelPaths, DamageFreeSceneHoldsNoBondState) {

@@ -192,6 +192,8 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
   BondSystem& B = m_->bonds;
   // Without bond state a missing bond has zero coefficients, no alive bit.
   const bool cut_at_bulk = B.has_bond_state;
+  const std::ptrdiff_t max_lin =
+      B.stencil.lin.empty() ? 0 : *std::max_element(B.stencil.lin.begin(), B.stencil.lin.end());
   for (int j = 0; j < g.ny(); ++j) {
     int i = 0;
     while (i < g.nx()) {
@@ -216,6 +218,8 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
       }
       s.length = len;
       s.words = (len + 63) / 64;
+      const int lanes = (len + kVectorLanes - 1) / kVectorLanes * kVectorLanes;
+      s.lanes = c + max_lin + lanes <= static_cast<std::ptrdiff_t>(g.cells()) ? lanes : len;
       B.segments.push_back(s);
       i += len;
     }
@@ -237,7 +241,8 @@ void ModelBuilder::cut_segments(const PointClasses& pc) {
     }
   }
   for (int q = 0; q < kChannelCount; ++q) {
-    if (B.channels.has(static_cast<Channel>(q))) B.coef.shallow[q].assign(coef_size, 0.0);
+    // The last segment's extra lanes (Segment::lanes) read past its array.
+    if (B.channels.has(static_cast<Channel>(q))) B.coef.shallow[q].assign(coef_size + kVectorLanes, 0.0);
   }
   if (B.has_bond_state) B.alive.assign(bit_words, 0);
   B.coef.pieces.reserve(pieces);

@@ -5,9 +5,8 @@
 //
 // Stencil path: offsets outside, points inside, structure-of-arrays fields:
 // the inner loop, written once in bond_traversal.hpp, is a unit-stride stencil
-// the compiler vectorises.  body(o, lin, coefs, on, over, first, last)
-// handles points [first, last) of the segment for offset o (the whole
-// segment, in one call).  Its tag says whether some bonds are dead: then
+// the compiler vectorises.  body(o, lin, coefs, on, over) handles the
+// points of the segment for offset o.  Its tag says whether some bonds are dead: then
 // `on` holds the alive flags (1 or 0, one byte per bond, unpacked from the
 // bits).  A damage pass returns true when bonds broke, after writing a 0/1
 // flag per bond into `over`; those bonds are then cleared in the bits.
@@ -74,8 +73,7 @@ template <bool Deep, bool Bits, class Body>
                                                unsigned char* over) {
   const std::ptrdiff_t lin = b.stencil.lin[o];
   if constexpr (!Bits) {
-    body(o, lin, c, Unmasked{}, static_cast<const unsigned char*>(nullptr), static_cast<unsigned char*>(nullptr), 0,
-         s.length);
+    body(o, lin, c, Unmasked{}, static_cast<const unsigned char*>(nullptr), static_cast<unsigned char*>(nullptr));
   } else {
     const int last_count = s.length - 64 * (s.words - 1);
     const std::uint64_t last_full = last_count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << last_count) - 1;
@@ -84,10 +82,10 @@ template <bool Deep, bool Bits, class Body>
     for (int w = 0; w < s.words; ++w) all = all && bits[w] == (w + 1 == s.words ? last_full : ~std::uint64_t{0});
     bool broke;
     if (all) {
-      broke = body(o, lin, c, Unmasked{}, static_cast<const unsigned char*>(nullptr), over, 0, s.length);
+      broke = body(o, lin, c, Unmasked{}, static_cast<const unsigned char*>(nullptr), over);
     } else {
       for (int w = 0; w < s.words; ++w) unpack_bits(bits[w], unpacked + 64 * w);
-      broke = body(o, lin, c, Masked{}, static_cast<const unsigned char*>(unpacked), over, 0, s.length);
+      broke = body(o, lin, c, Masked{}, static_cast<const unsigned char*>(unpacked), over);
     }
     if (broke) {  // the body wrote a 0/1 flag per bond into over[0, length)
       std::memset(over + s.length, 0, static_cast<std::size_t>(64 * s.words - s.length));
@@ -107,7 +105,7 @@ void pieced_segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
   for (int o = 0; o < b.stencil.size(); ++o) {
     OffsetCoefs<false> c;
     // Without bond state the stiffness tells which bonds exist (bond_on).
-    piece = expand_pieces < Bits ? Reads : Reads | channel_bit(Channel::Stiffness) > (b, piece, s.length, expanded, c);
+    piece = expand_pieces < Bits ? Reads : Reads | channel_bit(Channel::Stiffness) > (b, piece, s, expanded, c);
     offset_step<false, Bits>(b, s, alive, o, c, body, unpacked, over);
   }
 }
@@ -119,8 +117,10 @@ inline void segment_loop(const BondSystem& b, const Segment& s, std::uint64_t* a
   }
   alignas(64) unsigned char unpacked[kMaxSegmentLength];
   alignas(64) unsigned char over[kMaxSegmentLength];
+  // Without bond state a shallow bond exists where its stiffness is non-zero (bond_on).
+  const SegmentCoefs<Deep, Bits || Deep ? Reads : Reads | channel_bit(Channel::Stiffness)> coefs(b, s);
   for (int o = 0; o < b.stencil.size(); ++o) {
-    const OffsetCoefs<Deep> c = offset_coefs<Deep>(b, s, o);
+    const OffsetCoefs<Deep> c = coefs.at(o);
     offset_step<Deep, Bits>(b, s, alive, o, c, body, unpacked, over);
   }
 }

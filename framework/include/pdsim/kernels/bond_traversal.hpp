@@ -272,7 +272,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
   // segment by an edge has a few points, and a call per offset cost the
   // bond-based force with damage 8 % (docs/performance.md).
   const auto offset_pass = [&](int o, std::ptrdiff_t lin, const OffsetCoefs<Deep>& c, auto tag, const unsigned char* on,
-                               unsigned char* over, int first, int last) __attribute__((always_inline))
+                               unsigned char* over) __attribute__((always_inline))
                                ->bool {
     Term term = segment_term;  // this offset's own: its pointers are loop-invariant
     // Its own __restrict pointers: with the bonds made by a helper function
@@ -289,6 +289,15 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
                                uxk + lin,
                                uyk + lin};
     prepare_offset(term, b);
+    // The plain loop and the damage loops that store a flag per bond run
+    // over the segment's lanes (Segment::lanes): whole vectors, no scalar
+    // remainder.  What they give the points past the end (sums, flags) is
+    // never read: the scans stop at the length.  The any-broke loops stop
+    // there too (an extra lane would set the flag).  A shallow segment
+    // without bond state keeps its length: its loop is masked by the
+    // stiffness anyway, GCC ends it with one masked vector, and over the
+    // lanes the bond-based force ran 4 % slower.
+    const int last = s.length, end = Bits || Deep ? s.lanes : s.length;
     // The stiffness is read only where it tells whether a bond exists
     // (bond_on): a pass that reads no stiffness may hold none (a pieced
     // segment expands only the channels a pass reads).
@@ -310,25 +319,25 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
             // any-beyond reduction GCC runs this loop scalar.
             const double fl = floor[o];
 #pragma omp simd
-            for (int i = first; i < last; ++i) {
+            for (int i = 0; i < end; ++i) {
               const bool al = alive(i);
               broke[i] = static_cast<std::int64_t>(al & (Breaks::measure(term_state(term, b, i)) > fl));
               accumulate(acc, i, al, term(b, i, term_state(term, b, i)));
             }
             std::int64_t beyond = 0;
-            for (int i = first; i < last; ++i) beyond |= broke[i];
+            for (int i = 0; i < last; ++i) beyond |= broke[i];
             if (beyond == 0) return false;
             *near = kNearCriticalEvaluations;
             floor = nullptr;  // the segment's other offsets take the exact loop
 #pragma omp simd
-            for (int i = first; i < last; ++i) {
+            for (int i = 0; i < last; ++i) {
               broke[i] &= static_cast<std::int64_t>(Breaks{}(b, i, term_state(term, b, i)));
             }
             std::int64_t any = 0;
-            for (int i = first; i < last; ++i) any |= broke[i];
+            for (int i = 0; i < last; ++i) any |= broke[i];
             if (any == 0) return false;
-            for (int i = first; i < last; ++i) over[i] = static_cast<unsigned char>(broke[i]);
-            for (int i = first; i < last; ++i) {
+            for (int i = 0; i < last; ++i) over[i] = static_cast<unsigned char>(broke[i]);
+            for (int i = 0; i < last; ++i) {
               if (over[i]) sum_again(i, o, over);
             }
             return true;
@@ -337,7 +346,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
         if constexpr (kTermFlagsBreaks<Term>) {
           // Each bond's break flag stored as the loop runs, then one scan.
 #pragma omp simd
-          for (int i = first; i < last; ++i) {
+          for (int i = 0; i < end; ++i) {
             // The state is made twice and merged by the compiler: a named
             // aggregate here is kept in memory (see StencilBonds), 3.5 times slower.
             const bool al = alive(i), brk = Breaks{}(b, i, term_state(term, b, i));
@@ -345,9 +354,9 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
             accumulate(acc, i, al & !brk, term(b, i, term_state(term, b, i)));
           }
           std::int64_t any = 0;
-          for (int i = first; i < last; ++i) any |= broke[i];
+          for (int i = 0; i < last; ++i) any |= broke[i];
           if (any == 0) return false;
-          for (int i = first; i < last; ++i) over[i] = static_cast<unsigned char>(broke[i]);
+          for (int i = 0; i < last; ++i) over[i] = static_cast<unsigned char>(broke[i]);
           return true;
         } else {
           // An any-broke flag, and the rare offsets where a bond broke
@@ -366,20 +375,20 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
             // slower.  In shallow segments the reduction is the faster form
             // (docs/performance.md).
 #pragma GCC ivdep
-            for (int i = first; i < last; ++i) bond(i);
+            for (int i = 0; i < last; ++i) bond(i);
           } else {
 #pragma omp simd reduction(| : any)
-            for (int i = first; i < last; ++i) bond(i);
+            for (int i = 0; i < last; ++i) bond(i);
           }
           if (!any) return false;
-          for (int i = first; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
+          for (int i = 0; i < last; ++i) over[i] = alive(i) && Breaks{}(b, i, term_state(term, b, i));
           return true;
         }
       }
     }
     (void)over;
 #pragma omp simd
-    for (int i = first; i < last; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
+    for (int i = 0; i < end; ++i) accumulate(acc, i, alive(i), term(b, i, term_state(term, b, i)));
     return false;
   };
   segment_loop<Deep, Bits, kTermReads<Term>>(a.bonds, s, a.alive, offset_pass);

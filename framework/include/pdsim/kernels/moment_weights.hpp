@@ -17,7 +17,7 @@ inline double end_share(double gk, double gj) {
 // share and returned.
 inline const double* own_energy_share(const BondSystem& b, const Segment& s, int o, std::ptrdiff_t lin, double* share) {
   const PointWeights& w = b.weights;
-  for (int i = 0; i < s.length; ++i) {
+  for (int i = 0; i < s.lanes; ++i) {  // the extra lanes too: the plain loop reads them
     const std::ptrdiff_t k = s.cell0 + i;
     share[i] = end_share(w.g_at(k, b.stencil, o), w.g_at(k + lin, b.stencil, o));
   }

@@ -46,6 +46,37 @@ inline OffsetCoefs<Deep> offset_coefs(const BondSystem& b, const Segment& s, int
   return c;
 }
 
+// The coefficient rows of a segment, found once for all its offsets: the
+// channels in Reads that the bond system holds (a bit per Channel).  A deep
+// segment reads offset o's value from its table row, a shallow one the
+// array of offset o; unread channels stay empty.  Made per offset (the
+// checks of every channel and the table index) this cost the linear force
+// of a single crystal 10 % once the loops ran over whole vectors.
+template <bool Deep, unsigned Reads>
+struct SegmentCoefs {
+  const double* row[kChannelCount] = {};
+  std::ptrdiff_t step = 0;  // between two offsets' entries
+  SegmentCoefs(const BondSystem& b, const Segment& s) {
+    step = Deep ? 1 : s.length;
+    for (int q = 0; q < kChannelCount; ++q) {
+      const std::vector<double>& v = Deep ? b.coef.table[q] : b.coef.shallow[q];
+      if (((Reads >> q) & 1u) && !v.empty())
+        row[q] = v.data() + (Deep ? static_cast<std::size_t>(s.table) * b.stencil.size() : s.coef);
+    }
+  }
+  [[gnu::always_inline]] OffsetCoefs<Deep> at(int o) const {
+    OffsetCoefs<Deep> c;
+    for (int q = 0; q < kChannelCount; ++q) {
+      if (!((Reads >> q) & 1u) || !row[q]) continue;
+      if constexpr (Deep)
+        c.ch[q].v = row[q][o];
+      else
+        c.ch[q].p = row[q] + o * step;
+    }
+    return c;
+  }
+};
+
 // The coefficients of one offset of a pieced segment, expanded from its
 // pieces (starting at p) into `out`, one row per channel, for the channels
 // in Reads that the bond system holds; returns the next offset's first
@@ -55,13 +86,14 @@ inline OffsetCoefs<Deep> offset_coefs(const BondSystem& b, const Segment& s, int
 // dozen points), so each is written in whole vectors from its start, two of
 // them without a test (a loop whose trip count changes from piece to piece
 // costs a mispredicted branch per piece): the values written past its end
-// are overwritten by the next piece, or lie in the padding.
+// are overwritten by the next piece, or lie in the padding.  The last piece
+// is written through the segment's lanes (Segment::lanes).
 inline constexpr int kExpandWidth = 8;
 using ExpandedCoefs = double[kChannelCount][kMaxSegmentLength + 2 * kExpandWidth];
 inline constexpr unsigned kAllChannels = (1u << kChannelCount) - 1;
 
 template <unsigned Reads>
-inline const BondPiece* expand_pieces(const BondSystem& b, const BondPiece* p, int length, ExpandedCoefs& out,
+inline const BondPiece* expand_pieces(const BondSystem& b, const BondPiece* p, const Segment& s, ExpandedCoefs& out,
                                       OffsetCoefs<false>& c) {
   bool held[kChannelCount];
   for (int q = 0; q < kChannelCount; ++q) {
@@ -76,9 +108,9 @@ inline const BondPiece* expand_pieces(const BondSystem& b, const BondPiece* p, i
       for (int t = 0; t < kExpandWidth; ++t) to[x + t] = value;
     }
   };
-  for (int i = 0; i < length; ++p) {
+  for (int i = 0; i < s.length; ++p) {
     const double* v = pool + static_cast<std::size_t>(p->entry) * kChannelCount;
-    const int end = p->end;
+    const int end = p->end == s.length ? s.lanes : p->end;
     if constexpr (Reads & channel_bit(Channel::Stiffness)) {
       if (held[0]) fill(0, v[0], i, end);
     }

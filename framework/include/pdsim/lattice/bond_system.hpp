@@ -51,9 +51,18 @@ struct Segment {
   std::size_t coef = 0;  // shallow: first entry in the per-bond arrays, or the first piece
   std::size_t bits = 0;  // first word of the alive bits (layout [offset][word])
   int words = 0;         // ceil(length / 64)
+  // The points the plain bond loops (no damage test) run over: the length
+  // rounded up to whole vectors of kVectorLanes where every neighbour of
+  // those extra points lies on the grid, else the length.  The sums of the
+  // extra points are dropped; their bonds spare the loop its scalar
+  // remainder (a segment of 6 points by an edge ran 4-wide and twice scalar).
+  int lanes = 0;
 };
 
 inline constexpr int kMaxSegmentLength = 256;
+// The doubles in one vector of the widest instruction set the kernels are
+// built for (AVX-512); kMaxSegmentLength is a multiple of it.
+inline constexpr int kVectorLanes = 8;
 
 // Per-point angular weights of the moment-matching surface correction
 // (theory.md §5.2), structure of arrays over the cells; empty without it.

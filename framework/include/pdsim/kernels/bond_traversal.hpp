@@ -245,6 +245,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
     for (std::size_t q = 0; q < N; ++q) acc[q][i] = 0.0;
     const BondCoefficients& coef = a.bonds.coef;
     const BondPiece* piece = s.pieced ? coef.pieces.data() + s.coef : nullptr;  // offset 0's first piece
+    const SegmentCoefs<false, kTermReads<Term>> arrays(a.bonds, s);
     for (int p = 0; p <= o; ++p) {
       OffsetCoefs<false> c;
       if (s.pieced) {
@@ -255,7 +256,7 @@ void stencil_segment(const KernelArgs& a, const Segment& s, const Term& shared_t
         while (piece->end < s.length) ++piece;
         ++piece;  // the next offset's first piece
       } else {
-        c = offset_coefs<false>(a.bonds, s, p);
+        c = arrays.at(p);
         for (auto& ch : c.ch) ch.p = ch.p ? ch.p + i : nullptr;
       }
       const std::ptrdiff_t lin = st.lin[p], k = s.cell0 + i;

@@ -31,21 +31,6 @@ struct OffsetCoefs {
   [[gnu::always_inline]] const Coef<Deep>& operator[](Channel c) const { return ch[static_cast<int>(c)]; }
 };
 
-template <bool Deep>
-inline OffsetCoefs<Deep> offset_coefs(const BondSystem& b, const Segment& s, int o) {
-  OffsetCoefs<Deep> c;
-  for (int q = 0; q < kChannelCount; ++q) {
-    if constexpr (Deep) {
-      const std::vector<double>& t = b.coef.table[q];
-      c.ch[q].v = t.empty() ? 0.0 : t[static_cast<std::size_t>(s.table) * b.stencil.size() + o];
-    } else {
-      const std::vector<double>& v = b.coef.shallow[q];
-      c.ch[q].p = v.empty() ? nullptr : v.data() + s.coef + static_cast<std::size_t>(o) * s.length;
-    }
-  }
-  return c;
-}
-
 // The coefficient rows of a segment, found once for all its offsets: the
 // channels in Reads that the bond system holds (a bit per Channel).  A deep
 // segment reads offset o's value from its table row, a shallow one the
@@ -55,9 +40,8 @@ inline OffsetCoefs<Deep> offset_coefs(const BondSystem& b, const Segment& s, int
 template <bool Deep, unsigned Reads>
 struct SegmentCoefs {
   const double* row[kChannelCount] = {};
-  std::ptrdiff_t step = 0;  // between two offsets' entries
-  SegmentCoefs(const BondSystem& b, const Segment& s) {
-    step = Deep ? 1 : s.length;
+  std::ptrdiff_t length;  // shallow: between two offsets' arrays
+  SegmentCoefs(const BondSystem& b, const Segment& s) : length(s.length) {
     for (int q = 0; q < kChannelCount; ++q) {
       const std::vector<double>& v = Deep ? b.coef.table[q] : b.coef.shallow[q];
       if (((Reads >> q) & 1u) && !v.empty())
@@ -71,7 +55,7 @@ struct SegmentCoefs {
       if constexpr (Deep)
         c.ch[q].v = row[q][o];
       else
-        c.ch[q].p = row[q] + o * step;
+        c.ch[q].p = row[q] + o * length;
     }
     return c;
   }

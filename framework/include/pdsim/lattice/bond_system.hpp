@@ -51,11 +51,12 @@ struct Segment {
   std::size_t coef = 0;  // shallow: first entry in the per-bond arrays, or the first piece
   std::size_t bits = 0;  // first word of the alive bits (layout [offset][word])
   int words = 0;         // ceil(length / 64)
-  // The points the plain bond loops (no damage test) run over: the length
-  // rounded up to whole vectors of kVectorLanes where every neighbour of
-  // those extra points lies on the grid, else the length.  The sums of the
-  // extra points are dropped; their bonds spare the loop its scalar
-  // remainder (a segment of 6 points by an edge ran 4-wide and twice scalar).
+  // The points the bond loops that keep a result per bond (sums, break
+  // flags) run over: the length rounded up to whole vectors of kVectorLanes
+  // where every neighbour of those extra points is a grid cell, else the
+  // length.  What they give the extra points is dropped; their bonds spare
+  // the loop its scalar remainder (a segment of 6 points by an edge ran
+  // 4-wide and twice scalar).
   int lanes = 0;
 };
 
